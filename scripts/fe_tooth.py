@@ -582,14 +582,16 @@ def git_commit():
         return "unknown"
 
 
-def run(preset, which, out, refine=1.0, pitches=4, n_profile=5, n_slices=None, sets=(), side_bc="clamped", z_sub=1):
+def run(preset, which, out, refine=1.0, pitches=4, n_profile=5, n_slices=None, sets=(), side_bc="clamped", z_sub=1, load_set="all"):
     info = gear_info(preset, sets=sets)
     tg = ToothGeometry(info, which)
     lo, hi = tg.active_roll
     frac = np.linspace(0.05, 0.95, n_profile)
     rolls = [float(lo + f * (hi - lo)) for f in frac]
     ns = int(n_slices or info["n_face"])
-    loads = load_slice_indices(ns)
+    # every slice loaded (the full matrix: its reciprocity λ_ij = λ_ji can be checked and used), or
+    # 9 spread over the face (the first data set)
+    loads = list(range(ns)) if load_set == "all" else load_slice_indices(ns)
     t0 = time.time()
     tm = ToothMesh(tg, rolls, ns, refine=refine, pitches=pitches, side_bc=side_bc, z_sub=z_sub)
     print(f"{preset} {which}: mesh {tm.mesh.t.shape[1]} hex, split radius {tm.split_radius*1e3:.3f} mm, rim to r = {tm.r_in*1e3:.2f} mm", flush=True)
@@ -600,7 +602,7 @@ def run(preset, which, out, refine=1.0, pitches=4, n_profile=5, n_slices=None, s
         f"# FE influence coefficients of one tooth (scripts/fe_tooth.py, commit {git_commit()})\n"
         f"# preset={preset} gear={which} refine={refine} z_sub={z_sub} pitches={pitches} n_slices={ns} element=hex20 (ElementHexS2) "
         f"elements={tm.mesh.t.shape[1]} dofs={model.ndof} E={tg.e} nu={tg.nu} face_width_m={tg.b} "
-        f"rim_inner_radius_m={tm.r_in:.6e} bc=bore_clamped+sector_cuts_{side_bc} wall_s={wall:.1f}\n"
+        f"rim_inner_radius_m={tm.r_in:.6e} bc=bore_clamped+sector_cuts_{side_bc} load_slices={load_set} wall_s={wall:.1f}\n"
         f"# lambda_m_per_n: normal displacement [m/N] at the station (slice centre; rigid motion of the tooth section "
         f"through the flank point at station_roll_m, along the load normal) for a unit normal force: load_kind=slice "
         f"(uniform over face slice load_slice, centre load_face_m) or line (uniform over the whole face, load_slice=-1)\n"
@@ -632,8 +634,9 @@ def main(argv=None):
     ap.add_argument("--n-slices", type=int, default=None, help="face slices (default: the preset's n_face)")
     ap.add_argument("--n-profile", type=int, default=5)
     ap.add_argument("--side-bc", default="clamped", choices=["clamped", "free"])
+    ap.add_argument("--load-slices", default="all", choices=["all", "spread"], help="load every face slice (default) or 9 spread over the face")
     a = ap.parse_args(argv)
-    run(a.preset, a.gear, a.out, a.refine, a.pitches, a.n_profile, a.n_slices, side_bc=a.side_bc, z_sub=a.z_sub)
+    run(a.preset, a.gear, a.out, a.refine, a.pitches, a.n_profile, a.n_slices, side_bc=a.side_bc, z_sub=a.z_sub, load_set=a.load_slices)
 
 
 if __name__ == "__main__":
