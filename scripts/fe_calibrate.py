@@ -36,6 +36,23 @@ def data_file(preset, gear):
     return os.path.join(DATA, f"fe_{preset}_{gear}.csv")
 
 
+def fe_acute_end(info, gear):
+    """Face end (0: z = 0, 1: z = b) of the FE tooth's acute corner: scripts/fe_tooth.py models the
+    right flank of a tooth twisted by +z·tan β/r; where the outward flank normal has an axial
+    component n_z < 0 the flank meets the end face z = b at an acute angle. None for spur teeth."""
+    import sys
+
+    sys.path.insert(0, os.path.dirname(__file__))
+    import fe_tooth
+
+    if abs(info["helix_angle"]) < 1e-12:
+        return None
+    tg = fe_tooth.ToothGeometry(info, gear)
+    probe = type("Probe", (), {"tg": tg, "twist": fe_tooth.ToothMesh.twist, "flank_point": fe_tooth.ToothMesh.flank_point})()
+    n = fe_tooth.ToothMesh.flank_normal(probe, 0.5 * sum(tg.active_roll), 0.5 * tg.b)
+    return 1 if n[2] < 0 else 0
+
+
 class FeData:
     def __init__(self, preset, gear):
         self.preset, self.gear = preset, gear
@@ -45,20 +62,45 @@ class FeData:
         self.loads = sorted({int(r[1]) for r in sl})
         self.ns = max(int(r[4]) for r in rows) + 1
         lam = {(float(r[2]), int(r[1]), float(r[5]), int(r[4])): float(r[7]) for r in sl}
-        # stations x loads at the same roll distance
-        self.lam = [np.array([[lam[(q, l, q, k)] for l in self.loads] for k in range(self.ns)]) for q in self.rolls]
+        # stations x loads at the same roll distance, as measured
+        self.lam_raw = [np.array([[lam[(q, l, q, k)] for l in self.loads] for k in range(self.ns)]) for q in self.rolls]
+        # reciprocal part: Maxwell-Betti requires lambda_ij = lambda_ji for the conjugate
+        # displacement; the section measurement is not exactly conjugate on a helical tooth, its
+        # antisymmetric part is reported as the reference's uncertainty
+        self.full = self.loads == list(range(self.ns))
+        if self.full:
+            self.lam = [0.5 * (m + m.T) for m in self.lam_raw]
+            self.reciprocity = [np.abs(m - m.T).max() / np.abs(np.diag(m)).min() for m in self.lam_raw]
+        else:
+            self.lam = self.lam_raw
+            self.reciprocity = [float("nan")] * len(self.rolls)
         line = {(float(r[2]), float(r[5]), int(r[4])): float(r[7]) for r in rows if r[0] == "line"}
         self.info = json.loads(subprocess.check_output([EXE, "info", "--json", "--preset", preset]))
         self.b = self.info["face_width"]
         self.zc = (np.arange(self.ns) + 0.5) * self.b / self.ns
-        self.c_line = [np.mean([line[(q, q, k)] for k in range(self.ns)]) * self.b for q in self.rolls]
+        self.line = [np.array([line[(q, q, k)] for k in range(self.ns)]) for q in self.rolls]
+        self.c_line = [np.mean(v) * self.b for v in self.line]
         self.h = (2 * self.info["addendum_coefficient"] + self.info["bottom_clearance_coefficient"]) * self.info["normal_module"]
+        self.acute = fe_acute_end(self.info, gear)
+
+    def resolved_corners(self):
+        """gearwear's resolved corner modes placed at this FE tooth's acute/obtuse ends."""
+        a, o = self.info["slice_coupling_acute_corner"], self.info["slice_coupling_obtuse_corner"]
+        mode = lambda c: (c["amplitude"], c["balance"], c["length"])
+        if self.acute is None:
+            return [mode(a), mode(o)]
+        return [mode(o), mode(a)] if self.acute == 1 else [mode(a), mode(o)]
 
     def slice_model(self, coupling=None):
+        """coupling: None (resolved default, corners at the FE tooth's acute/obtuse ends) or
+        (length, end_reduction, end_length[, corner_start, corner_end]) with corners (a, m, len)."""
         cmd = [EXE, "compliance", "--preset", self.preset, "--gear", self.gear, "--n-fine", str(self.ns),
                "--rolls", ",".join(f"{v!r}" for v in map(float, self.rolls)), "--faces", ",".join(f"{v!r}" for v in map(float, self.zc))]
+        corners = self.resolved_corners() if coupling is None else (coupling[3:5] if len(coupling) > 3 else [(0.0, 0.0, 1.0)] * 2)
         if coupling is not None:
             cmd += ["--coupling-length", repr(float(coupling[0])), "--end-reduction", repr(float(coupling[1])), "--end-length", repr(float(coupling[2]))]
+        for flag, c in zip(("--corner-start", "--corner-end"), corners):
+            cmd += [flag, ",".join(repr(float(v)) for v in c)]
         j = json.loads(subprocess.check_output(cmd))
         lam = [np.array(m)[:, self.loads] for m in j["point_flexibility"]]
         return j, lam
@@ -69,9 +111,10 @@ def diag(m, loads):
 
 
 def errors(fe: FeData, lam_s):
-    """(kappa per roll, max |diag shape| per roll, max |decay| per roll, residual vector)."""
-    kap, dsh, dec, res, rms = [], [], [], [], []
-    for s, f in zip(lam_s, fe.lam):
+    """(kappa per roll, max |diag shape| per roll, max |decay| per roll, residual vector);
+    errors.rms: RMS decay per roll, errors.uniform: max |uniform-load profile difference| per roll."""
+    kap, dsh, dec, res, rms, uni = [], [], [], [], [], []
+    for s, f, line in zip(lam_s, fe.lam, fe.line):
         ds, df = diag(s, fe.loads), diag(f, fe.loads)
         k = np.exp(np.mean(np.log(df / ds)))
         kap.append(k)
@@ -82,17 +125,40 @@ def errors(fe: FeData, lam_s):
         rms.append(np.sqrt(np.mean(d**2)))
         res.append(d.ravel())
         res.append(np.log1p(shape) / 0.10 * 0.15)  # diagonal shape, weighted by the tolerances
+        if fe.full:
+            # deflection profile under a uniform load over the face (mean 1), slice vs FE line load
+            u = s.sum(axis=1)
+            du = u / u.mean() - line / line.mean()
+            uni.append(np.abs(du).max())
+            res.append(du / 0.05 * 0.15)
+        else:
+            uni.append(float("nan"))
     errors.rms = np.array(rms)
+    errors.uniform = np.array(uni)
     return np.array(kap), np.array(dsh), np.array(dec), np.concatenate(res)
 
 
 def fit(fe: FeData):
+    """Least squares over (l/h, E/h, a, m) (spur: the same corner at both ends) or
+    (l/h, E/h, a_acute, m_acute, a_obtuse, m_obtuse) (helical), in units of the whole depth h."""
     from scipy.optimize import least_squares
 
-    def r(p):
-        return errors(fe, fe.slice_model((p[0] * fe.h, p[1], p[2] * fe.h))[1])[3]
+    spur = fe.acute is None
 
-    s = least_squares(r, [0.7, 0.45, 0.2], bounds=([0.1, 0.0, 0.02], [3.0, 0.95, 2.0]), diff_step=1e-3)
+    def coupling(p):
+        lh, eh = p[0], p[1]
+        acute = (p[2], p[3], eh * fe.h)
+        obtuse = acute if spur else (p[4], p[5], eh * fe.h)
+        corners = [obtuse, acute] if fe.acute == 1 else [acute, obtuse]
+        return (lh * fe.h, 0.0, 1.0, *corners)
+
+    def r(p):
+        return errors(fe, fe.slice_model(coupling(p))[1])[3]
+
+    x0 = [0.7, 0.3, 0.7, 0.3] + ([] if spur else [0.2, 0.3])
+    lb = [0.1, 0.05, 0.0, 0.0] + ([] if spur else [0.0, 0.0])
+    ub = [3.0, 2.0, 5.0, 1.0] + ([] if spur else [5.0, 1.0])
+    s = least_squares(r, x0, bounds=(lb, ub), diff_step=1e-3)
     return s.x
 
 
@@ -106,36 +172,40 @@ def main():
         field_figure()
     fes = [FeData(p, g) for p, g in CASES]
     if not a.no_fit:
-        print("## Fit per gear (l/h, end reduction A, end length/h)")
-        pars = []
+        print("## Fit per gear (l/h, corner length E/h, acute a, m, obtuse a, m)")
+        pars = {}
         for fe in fes:
             x = fit(fe)
-            pars.append(x)
+            pars[(fe.preset, fe.gear)] = x
             beta = abs(fe.info["helix_angle"])
-            print(f"{fe.preset} {fe.gear}: h = {fe.h*1e3:.3f} mm, beta = {np.degrees(beta):.1f} deg: l/h = {x[0]:.4f} (l = {x[0]*fe.h*1e3:.2f} mm), A = {x[1]:.4f}, E = {x[2]:.4f}")
-        pars = np.array(pars)
-        b0 = [i for i, fe in enumerate(fes) if abs(fe.info["helix_angle"]) < 1e-9]
-        b1 = [i for i, fe in enumerate(fes) if abs(fe.info["helix_angle"]) >= 1e-9]
-        l0 = pars[b0, 0].mean()
-        l1 = np.mean([(pars[i, 0] - l0) / np.tan(abs(fes[i].info["helix_angle"])) for i in b1])
-        print(f"\nRust constants (src/compliance.rs): FE_COUPLING_L0 = {l0:.4f}, FE_COUPLING_L1 = {l1:.4f}, "
-              f"FE_COUPLING_END_REDUCTION = {pars[:, 1].mean():.4f}, FE_COUPLING_END_LENGTH = {pars[:, 2].mean():.4f}")
+            print(f"{fe.preset} {fe.gear}: h = {fe.h*1e3:.3f} mm, beta = {np.degrees(beta):.1f} deg: " + ", ".join(f"{v:.4f}" for v in x))
+        # constants of src/compliance.rs: beta = 0 from FZG C, the slopes in tan|beta| from the
+        # yuan2025 pinion (the wheel validates)
+        x0, x1 = pars[("flodin-spur", "pinion")], pars[("yuan2025", "pinion")]
+        t = np.tan(abs(fes[1].info["helix_angle"]))
+        print("\nRust constants (src/compliance.rs):")
+        print(f"FE_COUPLING_L0 = {x0[0]:.4f}; FE_COUPLING_L1 = {(x1[0] - x0[0]) / t:.4f}")
+        print(f"FE_CORNER_LENGTH_E0 = {x0[1]:.4f}; FE_CORNER_LENGTH_E1 = {(x1[1] - x0[1]) / t:.4f}")
+        print(f"FE_CORNER_AMPLITUDE_A0 = {x0[2]:.4f}; A1_ACUTE = {(x1[2] - x0[2]) / t:.4f}; A1_OBTUSE = {(x1[4] - x0[2]) / t:.4f}")
+        print(f"FE_CORNER_BALANCE_M0 = {x0[3]:.4f}; M1_ACUTE = {(x1[3] - x0[3]) / t:.4f}; M1_OBTUSE = {(x1[5] - x0[3]) / t:.4f}")
     print("\n## Resolved default (gearwear's auto coupling) against FE")
     summary = []
     for fe in fes:
         j, lam_s = fe.slice_model()
         j0, lam_0 = fe.slice_model((fe.h, 0.0, 1.0))  # former default: uniform, l = whole depth
         kap, dsh, dec, _ = errors(fe, lam_s)
-        rms = errors.rms
+        rms, uni = errors.rms, errors.uniform
         kap0, dsh0, dec0, _ = errors(fe, lam_0)
-        rms0 = errors.rms
-        print(f"\n### {fe.preset} {fe.gear}: l = {j['slice_coupling_length']*1e3:.2f} mm, end reduction {j['slice_coupling_end_reduction']:.3f} over {j['slice_coupling_end_length']*1e3:.2f} mm")
-        print("| roll [mm] | c slice [m²/N·m⁻¹] | foundation share | c FE | slice/FE | κ (FE/slice diag) | diag shape max, calibrated | decay max / rms, calibrated | diag shape max, former | decay max / rms, former |")
-        print("|---|---|---|---|---|---|---|---|---|---|")
+        rms0, uni0 = errors.rms, errors.uniform
+        cs = j["slice_coupling_corners"]
+        ends = "" if fe.acute is None else f" (acute corner of this FE tooth at z = {'b' if fe.acute else '0'})"
+        print(f"\n### {fe.preset} {fe.gear}: l = {j['slice_coupling_length']*1e3:.2f} mm, corner modes z=0: a = {cs[0]['amplitude']:.3f}, m = {cs[0]['balance']:.3f}; z=b: a = {cs[1]['amplitude']:.3f}, m = {cs[1]['balance']:.3f}; length {cs[0]['length']*1e3:.2f} mm{ends}")
+        print("| roll [mm] | c slice [m²/N·m⁻¹] | foundation share | c FE | slice/FE | κ (FE/slice diag) | FE reciprocity | diag shape max | decay max / rms | uniform-load profile | former: diag shape | decay max / rms | uniform |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for i, q in enumerate(fe.rolls):
             c = j["per_width_compliance"][i]
             cf = j["per_width_foundation_compliance"][i]
-            print(f"| {q*1e3:.2f} | {c:.3e} | {cf/c:.2f} | {fe.c_line[i]:.3e} | {c/fe.c_line[i]:.3f} | {kap[i]:.3f} | {dsh[i]*100:.1f} % | {dec[i]:.3f} / {rms[i]:.3f} | {dsh0[i]*100:.1f} % | {dec0[i]:.3f} / {rms0[i]:.3f} |")
+            print(f"| {q*1e3:.2f} | {c:.3e} | {cf/c:.2f} | {fe.c_line[i]:.3e} | {c/fe.c_line[i]:.3f} | {kap[i]:.3f} | {fe.reciprocity[i]*100:.1f} % | {dsh[i]*100:.1f} % | {dec[i]:.3f} / {rms[i]:.3f} | {uni[i]*100:.1f} % | {dsh0[i]*100:.1f} % | {dec0[i]:.3f} / {rms0[i]:.3f} | {uni0[i]*100:.1f} % |")
         summary.append((fe, j, lam_s, lam_0, kap))
     if not a.no_figures:
         figures(summary)

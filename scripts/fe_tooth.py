@@ -410,9 +410,12 @@ class ToothMesh:
     def station(self, roll, s):
         """Section through the flank point (roll, centre of face slice s): the vertex pairs whose
         z-edges (one layer below/above the slice centre) carry the mid-edge nodes at the slice
-        centre across the section, from the unloaded flank to half way to the loaded flank
-        (across fraction -1, -0.5, 0, 0.5 for 4 elements across), the section frame and the
-        load point (mid-edge position on the loaded flank)."""
+        centre across the section (the vertices themselves for an even number of layers per
+        slice), from the unloaded flank to the tooth centre line (across fraction -1, -0.5, 0 for
+        4 elements across: the rigid motion of the tooth's centre line, the reference of Weber's
+        contact approach; nodes nearer the loaded flank see the local load field, and their
+        section fit does not converge with the face mesh, docs/calibration.md), the section frame
+        and the load point (position on the loaded flank)."""
         j = self.n_rim + self.row_of_roll[float(roll)]
         k0 = s * self.sub + self.sub // 2 - (1 if self.sub % 2 == 0 else 0)
         # z-edge containing the slice centre: layers (k0, k0+1) for odd sub, centre is a node
@@ -421,7 +424,7 @@ class ToothMesh:
             kk = (s * self.sub + self.sub // 2,) * 2
         else:
             kk = (s * self.sub + self.sub // 2, s * self.sub + self.sub // 2 + 1)
-        n_use = (self.i2 - self.i1) * 3 // 4 + 1
+        n_use = (self.i2 - self.i1) // 2 + 1
         pairs = [(self.node_index[(i, j, kk[0])], self.node_index[(i, j, kk[1])]) for i in range(self.i1, self.i1 + n_use)]
         pos = lambda i: 0.5 * (self.coords[i, j, kk[0]] + self.coords[i, j, kk[1]])
         pr, pl = pos(self.i2), pos(self.i1)
@@ -604,7 +607,7 @@ def run(preset, which, out, refine=1.0, pitches=4, n_profile=5, n_slices=None, s
         f"elements={tm.mesh.t.shape[1]} dofs={model.ndof} E={tg.e} nu={tg.nu} face_width_m={tg.b} "
         f"rim_inner_radius_m={tm.r_in:.6e} bc=bore_clamped+sector_cuts_{side_bc} load_slices={load_set} wall_s={wall:.1f}\n"
         f"# lambda_m_per_n: normal displacement [m/N] at the station (slice centre; rigid motion of the tooth section "
-        f"through the flank point at station_roll_m, along the load normal) for a unit normal force: load_kind=slice "
+        f"through the flank point at station_roll_m, fitted from the unloaded flank to the centre line, along the load normal) for a unit normal force: load_kind=slice "
         f"(uniform over face slice load_slice, centre load_face_m) or line (uniform over the whole face, load_slice=-1)\n"
     )
     with open(out, "w") as f:

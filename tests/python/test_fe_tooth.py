@@ -50,3 +50,39 @@ def test_rack_envelope_reproduces_iso21771_involute():
     assert abs(rr[-1] - tg.r_form) < 1e-6
     assert abs(rr[0] - tg.rf) < 1e-9
     assert abs(np.arctan2(fil[0, -1], fil[1, -1]) - tg.half_angle(rr[-1])) < 1e-6
+
+
+def test_fe_flank_normal_and_acute_face_end():
+    # The FE tooth is the right flank of a tooth twisted by +z·tan β/r. Its outward normal is the
+    # involute helicoid's: axial component −sin β_b (closed form, ISO 21771 base helix angle), so
+    # the flank meets the end face z = b at an acute angle (tests/compliance_fe.rs relies on it).
+    import fe_calibrate
+
+    beta = np.radians(15.0)
+    an = np.radians(20.0)
+    at = np.arctan(np.tan(an) / np.cos(beta))
+    mn, z = 4.5e-3, 16
+    d = z * mn / np.cos(beta)
+    info = {
+        "normal_module": mn, "transverse_module": mn / np.cos(beta), "normal_pressure_angle": an,
+        "transverse_pressure_angle": at, "helix_angle": beta,
+        "base_helix_angle": np.arcsin(np.sin(beta) * np.cos(an)), "face_width": 0.03,
+        "addendum_coefficient": 1.0, "bottom_clearance_coefficient": 0.25,
+        "young_modulus": 210e9, "poisson_ratio": 0.3, "line_of_action_length": 0.03,
+        "contact_start": 0.006, "contact_end": 0.025,
+        "pinion": {"teeth": z, "profile_shift": 0.0, "reference_diameter": d,
+                   "base_diameter": d * np.cos(at), "tip_diameter": d + 2 * mn,
+                   "root_diameter": d - 2.5 * mn, "root_form_diameter": 0.0, "bore_diameter": 0.5 * d,
+                   "transverse_tooth_thickness": np.pi / 2 * mn / np.cos(beta)},
+    }
+    tg = fe_tooth.ToothGeometry(info, "pinion")
+    probe = type("Probe", (), {"tg": tg, "twist": fe_tooth.ToothMesh.twist, "flank_point": fe_tooth.ToothMesh.flank_point})()
+    lo, hi = tg.active_roll
+    for roll in np.linspace(lo, hi, 4):
+        for zz in (0.0, 0.015, 0.03):
+            n = fe_tooth.ToothMesh.flank_normal(probe, roll, zz)
+            assert abs(np.linalg.norm(n) - 1) < 1e-9
+            assert abs(n[2] + np.sin(info["base_helix_angle"])) < 1e-4, n
+    assert fe_calibrate.fe_acute_end(info, "pinion") == 1
+    info["helix_angle"] = 0.0
+    assert fe_calibrate.fe_acute_end(info, "pinion") is None
