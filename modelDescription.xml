@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HelicalGearWear" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" instantiationToken="{282028e3-f779-32dd-ae21-65345313cb7c}" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HelicalGearWear" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" instantiationToken="{5d1ee885-8a8e-afac-18e2-62c51e70b4fd}" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HelicalGearWear" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -76,7 +76,7 @@
     <Float64 name="installation_angle" valueReference="13" description="installation angle psi (Eq. 6)" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="0"/>
     <Float64 name="mesh_damping_ratio" valueReference="14" description="mesh damping ratio zeta: c_m = 2 zeta sqrt(k_m m_e)" causality="parameter" variability="tunable" min="0" max="0.5" start="0.07"/>
     <Float64 name="support_damping_ratio" valueReference="15" description="support damping ratio per direction: c = 2 zeta sqrt(k m)" causality="parameter" variability="tunable" min="0" max="0.5" start="0.02"/>
-    <Float64 name="slice_coupling_length" valueReference="16" description="decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated fit in the tooth whole depth and helix angle with a face-end reduction, docs/calibration.md)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0" max="1" start="0"/>
+    <Float64 name="slice_coupling_length" valueReference="16" description="decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated fit in the tooth whole depth and helix angle, with face-end corner modes, docs/calibration.md)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="0" max="1" start="0"/>
     <Float64 name="lubricant.pressure_viscosity" valueReference="17" description="pressure-viscosity coefficient alpha_0 (Eq. 15)" causality="parameter" variability="fixed" unit="1/Pa" min="1e-10" max="1e-6" start="1.2e-8"/>
     <Float64 name="lubricant.dynamic_viscosity" valueReference="18" description="dynamic viscosity eta_0 at inlet temperature (Eq. 15)" causality="parameter" variability="fixed" unit="Pa.s" min="1e-5" max="10" start="0.0065"/>
     <Float64 name="wear.boundary_coefficient" valueReference="19" description="boundary-lubrication wear coefficient k_0 (Eq. 13)" causality="parameter" variability="tunable" unit="m2/N" min="0" max="1e-12" start="5.4e-18"/>

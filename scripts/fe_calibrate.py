@@ -54,9 +54,9 @@ def fe_acute_end(info, gear):
 
 
 class FeData:
-    def __init__(self, preset, gear):
+    def __init__(self, preset, gear, path=None):
         self.preset, self.gear = preset, gear
-        rows = list(csv.reader(l for l in open(data_file(preset, gear)) if not l.startswith("#")))[1:]
+        rows = list(csv.reader(l for l in open(path or data_file(preset, gear)) if not l.startswith("#")))[1:]
         sl = [r for r in rows if r[0] == "slice"]
         self.rolls = sorted({float(r[2]) for r in sl})
         self.loads = sorted({int(r[1]) for r in sl})
@@ -70,7 +70,7 @@ class FeData:
         self.full = self.loads == list(range(self.ns))
         if self.full:
             self.lam = [0.5 * (m + m.T) for m in self.lam_raw]
-            self.reciprocity = [np.abs(m - m.T).max() / np.abs(np.diag(m)).min() for m in self.lam_raw]
+            self.reciprocity = [np.abs((m - m.T) / np.sqrt(np.outer(np.diag(m), np.diag(m)))).max() for m in self.lam_raw]
         else:
             self.lam = self.lam_raw
             self.reciprocity = [float("nan")] * len(self.rolls)
@@ -83,24 +83,35 @@ class FeData:
         self.h = (2 * self.info["addendum_coefficient"] + self.info["bottom_clearance_coefficient"]) * self.info["normal_module"]
         self.acute = fe_acute_end(self.info, gear)
 
-    def resolved_corners(self):
-        """gearwear's resolved corner modes placed at this FE tooth's acute/obtuse ends."""
-        a, o = self.info["slice_coupling_acute_corner"], self.info["slice_coupling_obtuse_corner"]
-        mode = lambda c: (c["amplitude"], c["balance"], c["length"])
-        if self.acute is None:
-            return [mode(a), mode(o)]
-        return [mode(o), mode(a)] if self.acute == 1 else [mode(a), mode(o)]
+    def resolved(self):
+        """gearwear's resolved coupling (length, bending length, [q0, qb], end length) with the end
+        compliances placed at this FE tooth's acute/obtuse ends."""
+        i = self.info
+        qa, qo = i["slice_coupling_acute_end_log_compliance"], i["slice_coupling_obtuse_end_log_compliance"]
+        q = [qo, qa] if self.acute == 1 else [qa, qo]
+        return (i["slice_coupling_length"], i["slice_coupling_bending_per_thickness"], q, i["slice_coupling_end_compliance_length"])
 
-    def slice_model(self, coupling=None):
-        """coupling: None (resolved default, corners at the FE tooth's acute/obtuse ends) or
-        (length, end_reduction, end_length[, corner_start, corner_end]) with corners (a, m, len)."""
+    def coupling(self, shear, bending, q_acute=0.0, q_obtuse=0.0):
+        """(length, bending per thickness, [q0, qb], end length) from the shear length in units
+        of h, the bending length per chordal tooth thickness and the end log-compliances at the
+        acute/obtuse corner (end length: half the corner overhang h·tan β_b)."""
+        tb = np.tan(abs(self.info["base_helix_angle"]))
+        q = [q_obtuse, q_acute] if self.acute == 1 else [q_acute, q_obtuse]
+        return (shear * self.h, bending, q, 0.5 * self.h * tb if tb > 0 else 1.0)
+
+    def slice_model(self, coupling=None, former=False):
+        """The slice model's point-load flexibility: resolved default (None), a coupling
+        (length, bending per thickness, [q0, qb], end length), or the former uniform layer ℓ = h."""
         cmd = [EXE, "compliance", "--preset", self.preset, "--gear", self.gear, "--n-fine", str(self.ns),
                "--rolls", ",".join(f"{v!r}" for v in map(float, self.rolls)), "--faces", ",".join(f"{v!r}" for v in map(float, self.zc))]
-        corners = self.resolved_corners() if coupling is None else (coupling[3:5] if len(coupling) > 3 else [(0.0, 0.0, 1.0)] * 2)
-        if coupling is not None:
-            cmd += ["--coupling-length", repr(float(coupling[0])), "--end-reduction", repr(float(coupling[1])), "--end-length", repr(float(coupling[2]))]
-        for flag, c in zip(("--corner-start", "--corner-end"), corners):
-            cmd += [flag, ",".join(repr(float(v)) for v in c)]
+        if former:
+            coupling = (self.h, 0.0, [0.0, 0.0], 1.0)
+        elif coupling is None:
+            coupling = self.resolved()
+        ell, lb, q, le = coupling
+        cmd += ["--coupling-length", repr(float(ell)), "--end-reduction", "0", "--end-length", "1",
+                "--bending-per-thickness", repr(float(lb)), f"--end-log-compliance={float(q[0])!r},{float(q[1])!r}",
+                "--end-compliance-length", repr(float(le))]
         j = json.loads(subprocess.check_output(cmd))
         lam = [np.array(m)[:, self.loads] for m in j["point_flexibility"]]
         return j, lam
@@ -110,54 +121,66 @@ def diag(m, loads):
     return np.array([m[l, i] for i, l in enumerate(loads)])
 
 
+def near_field_mask(f, loads):
+    """True for the decay entries (station, load) inside a load's near field: where the FE section
+    next to a loaded slice moves more than the loaded one (no body kernel does that: the local
+    contact field reaches the centre line of the loaded section), that load's own station and its
+    two neighbours. Those entries are reported but not fitted or tested."""
+    n = f.shape[0]
+    mask = np.zeros(f.shape, dtype=bool)
+    for i, j in enumerate(loads):
+        nb = [k for k in (j - 1, j + 1) if 0 <= k < n]
+        if any(f[k, i] > f[j, i] for k in nb):
+            for k in [j] + nb:
+                mask[k, i] = True
+    return mask
+
+
 def errors(fe: FeData, lam_s):
-    """(kappa per roll, max |diag shape| per roll, max |decay| per roll, residual vector);
-    errors.rms: RMS decay per roll, errors.uniform: max |uniform-load profile difference| per roll."""
-    kap, dsh, dec, res, rms, uni = [], [], [], [], [], []
+    """(kappa per roll, max |diag shape| per roll, max |decay| per roll outside the near field,
+    residual vector); errors.rms: RMS decay per roll, errors.decay_all: max |decay| over every
+    entry, errors.uniform: max |uniform-load profile difference| per roll."""
+    kap, dsh, dec, res, rms, uni, dall = [], [], [], [], [], [], []
     for s, f, line in zip(lam_s, fe.lam, fe.line):
         ds, df = diag(s, fe.loads), diag(f, fe.loads)
         k = np.exp(np.mean(np.log(df / ds)))
         kap.append(k)
         shape = k * ds / df - 1
         d = s / ds[None, :] - f / df[None, :]
+        far = ~near_field_mask(f, fe.loads)
         dsh.append(np.abs(shape).max())
-        dec.append(np.abs(d).max())
-        rms.append(np.sqrt(np.mean(d**2)))
-        res.append(d.ravel())
-        res.append(np.log1p(shape) / 0.10 * 0.15)  # diagonal shape, weighted by the tolerances
+        dec.append(np.abs(d[far]).max())
+        dall.append(np.abs(d).max())
+        rms.append(np.sqrt(np.mean(d[far] ** 2)))
+        res.append(d[far])
+        res.append(np.log1p(shape) * 3.0)  # diagonal shape: tighter tolerance (10 %) than the decay (15 %)
         if fe.full:
             # deflection profile under a uniform load over the face (mean 1), slice vs FE line load
             u = s.sum(axis=1)
             du = u / u.mean() - line / line.mean()
             uni.append(np.abs(du).max())
-            res.append(du / 0.05 * 0.15)
+            res.append(du * 3.0)
         else:
             uni.append(float("nan"))
     errors.rms = np.array(rms)
     errors.uniform = np.array(uni)
+    errors.decay_all = np.array(dall)
     return np.array(kap), np.array(dsh), np.array(dec), np.concatenate(res)
 
 
 def fit(fe: FeData):
-    """Least squares over (l/h, E/h, a, m) (spur: the same corner at both ends) or
-    (l/h, E/h, a_acute, m_acute, a_obtuse, m_obtuse) (helical), in units of the whole depth h."""
+    """Least squares over (shear/h, bending/thickness) (spur) or (shear/h, bending/thickness, ln
+    compliance factor at the acute and the obtuse end) (helical)."""
     from scipy.optimize import least_squares
 
     spur = fe.acute is None
 
-    def coupling(p):
-        lh, eh = p[0], p[1]
-        acute = (p[2], p[3], eh * fe.h)
-        obtuse = acute if spur else (p[4], p[5], eh * fe.h)
-        corners = [obtuse, acute] if fe.acute == 1 else [acute, obtuse]
-        return (lh * fe.h, 0.0, 1.0, *corners)
-
     def r(p):
-        return errors(fe, fe.slice_model(coupling(p))[1])[3]
+        return errors(fe, fe.slice_model(fe.coupling(*p))[1])[3]
 
-    x0 = [0.7, 0.3, 0.7, 0.3] + ([] if spur else [0.2, 0.3])
-    lb = [0.1, 0.05, 0.0, 0.0] + ([] if spur else [0.0, 0.0])
-    ub = [3.0, 2.0, 5.0, 1.0] + ([] if spur else [5.0, 1.0])
+    x0 = [0.5, 0.75] + ([] if spur else [0.5, -0.5])
+    lb = [0.0, 0.0] + ([] if spur else [-5.0, -5.0])
+    ub = [3.0, 3.0] + ([] if spur else [5.0, 5.0])
     s = least_squares(r, x0, bounds=(lb, ub), diff_step=1e-3)
     return s.x
 
@@ -172,34 +195,34 @@ def main():
         field_figure()
     fes = [FeData(p, g) for p, g in CASES]
     if not a.no_fit:
-        print("## Fit per gear (l/h, corner length E/h, acute a, m, obtuse a, m)")
+        print("## Fit per gear (shear length/h, bending length/thickness[, ln compliance factor at the acute, obtuse end])")
         pars = {}
         for fe in fes:
             x = fit(fe)
             pars[(fe.preset, fe.gear)] = x
             beta = abs(fe.info["helix_angle"])
             print(f"{fe.preset} {fe.gear}: h = {fe.h*1e3:.3f} mm, beta = {np.degrees(beta):.1f} deg: " + ", ".join(f"{v:.4f}" for v in x))
-        # constants of src/compliance.rs: beta = 0 from FZG C, the slopes in tan|beta| from the
-        # yuan2025 pinion (the wheel validates)
+        # constants of src/compliance.rs: beta = 0 from FZG C, the slopes in tan|beta| (tan|beta_b|
+        # for the end compliance) from the yuan2025 pinion (the wheel validates)
         x0, x1 = pars[("flodin-spur", "pinion")], pars[("yuan2025", "pinion")]
         t = np.tan(abs(fes[1].info["helix_angle"]))
+        tb = np.tan(abs(fes[1].info["base_helix_angle"]))
         print("\nRust constants (src/compliance.rs):")
-        print(f"FE_COUPLING_L0 = {x0[0]:.4f}; FE_COUPLING_L1 = {(x1[0] - x0[0]) / t:.4f}")
-        print(f"FE_CORNER_LENGTH_E0 = {x0[1]:.4f}; FE_CORNER_LENGTH_E1 = {(x1[1] - x0[1]) / t:.4f}")
-        print(f"FE_CORNER_AMPLITUDE_A0 = {x0[2]:.4f}; A1_ACUTE = {(x1[2] - x0[2]) / t:.4f}; A1_OBTUSE = {(x1[4] - x0[2]) / t:.4f}")
-        print(f"FE_CORNER_BALANCE_M0 = {x0[3]:.4f}; M1_ACUTE = {(x1[3] - x0[3]) / t:.4f}; M1_OBTUSE = {(x1[5] - x0[3]) / t:.4f}")
+        print(f"FE_SHEAR_LENGTH_S0 = {x0[0]:.4f}; FE_SHEAR_LENGTH_S1 = {(x1[0] - x0[0]) / t:.4f}")
+        print(f"FE_BENDING_B0 = {x0[1]:.4f}; FE_BENDING_B1 = {(x1[1] - x0[1]) / t:.4f}")
+        print(f"FE_END_LOG_COMPLIANCE_ACUTE = {x1[2] / tb:.4f}; FE_END_LOG_COMPLIANCE_OBTUSE = {x1[3] / tb:.4f}")
     print("\n## Resolved default (gearwear's auto coupling) against FE")
     summary = []
     for fe in fes:
         j, lam_s = fe.slice_model()
-        j0, lam_0 = fe.slice_model((fe.h, 0.0, 1.0))  # former default: uniform, l = whole depth
+        j0, lam_0 = fe.slice_model(former=True)  # former default: uniform, l = whole depth
         kap, dsh, dec, _ = errors(fe, lam_s)
         rms, uni = errors.rms, errors.uniform
         kap0, dsh0, dec0, _ = errors(fe, lam_0)
         rms0, uni0 = errors.rms, errors.uniform
-        cs = j["slice_coupling_corners"]
-        ends = "" if fe.acute is None else f" (acute corner of this FE tooth at z = {'b' if fe.acute else '0'})"
-        print(f"\n### {fe.preset} {fe.gear}: l = {j['slice_coupling_length']*1e3:.2f} mm, corner modes z=0: a = {cs[0]['amplitude']:.3f}, m = {cs[0]['balance']:.3f}; z=b: a = {cs[1]['amplitude']:.3f}, m = {cs[1]['balance']:.3f}; length {cs[0]['length']*1e3:.2f} mm{ends}")
+        q = j["slice_coupling_end_log_compliance"]
+        ends = "" if fe.acute is None else f"; end compliance factors z=0: {np.exp(q[0]):.3f}, z=b: {np.exp(q[1]):.3f} over {j['slice_coupling_end_compliance_length']*1e3:.2f} mm (acute corner of this FE tooth at z = {'b' if fe.acute else '0'})"
+        print(f"\n### {fe.preset} {fe.gear}: shear length {j['slice_coupling_length']*1e3:.2f} mm, bending length {j['slice_coupling_bending_per_thickness']:.3f} × chordal thickness{ends}")
         print("| roll [mm] | c slice [m²/N·m⁻¹] | foundation share | c FE | slice/FE | κ (FE/slice diag) | FE reciprocity | diag shape max | decay max / rms | uniform-load profile | former: diag shape | decay max / rms | uniform |")
         print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
         for i, q in enumerate(fe.rolls):

@@ -12,7 +12,8 @@
 //! simplification for wide faces, where plane strain E/(1−ν²) would be ~9 % stiffer).
 
 use crate::geometry::{GearGeometry, PairGeometry};
-use crate::params::Params;
+use crate::params::{Flank, Params};
+use crate::surface::Gear;
 use faer::linalg::solvers::DenseSolveCore;
 
 /// Sainsot et al. (2004), Table: coefficients (A, B, C, D, E, F) of
@@ -257,34 +258,59 @@ pub fn whole_depth(p: &Params) -> f64 {
 }
 
 /// FE calibration of the coupling (docs/calibration.md, tests/compliance_fe.rs; data
-/// tests/data/fe_*.csv from scripts/fe_tooth.py, fit by scripts/fe_calibrate.py):
-/// ℓ = h·(L0 + L1·tan|β|), end reduction ℓ(d) = ℓ·(1 − A·e^{−d/(E·h)}). Fitted on the FZG C
-/// pinion (β = 0: L0) and the yuan2025 pinion (β = 15°: L1); A, E the mean of the two; the
+/// tests/data/fe_*.csv from scripts/fe_tooth.py, fit by scripts/fe_calibrate.py), in units of the
+/// whole depth h, t = tan|β|, t_b = tan|β_b|:
+/// * shear (Pasternak) length ℓ = h·(S0 + S1·t) and bending length ℓ_b = (B0 + B1·t)·s of the
+///   plate-strip coupling along the face ([`SliceCoupling`]), s the local chordal tooth thickness
+///   at the load point (a plate's bending length scales with its thickness),
+/// * end compliance of a helical flank: the acute corner softer, the obtuse one stiffer, by
+///   exp(Q·t_b) at the end, over the mean axial overhang of the corner ½·h·t_b.
+///
+/// Fitted on the FZG C pinion (β = 0: S0, B0) and the yuan2025 pinion (β = 15°: S1, B1, Q); the
 /// yuan2025 wheel is the validation case. Two helix angles and one tooth-height ratio
 /// (h = 2.25 m_n) only: outside β ∈ [0°, 15°] the fit is an extrapolation.
-pub const FE_COUPLING_L0: f64 = 0.705;
-pub const FE_COUPLING_L1: f64 = 0.400;
-pub const FE_COUPLING_END_REDUCTION: f64 = 0.565;
-pub const FE_COUPLING_END_LENGTH: f64 = 0.244;
+pub const FE_SHEAR_LENGTH_S0: f64 = 0.5508;
+pub const FE_SHEAR_LENGTH_S1: f64 = 0.3288;
+pub const FE_BENDING_B0: f64 = 0.7397;
+pub const FE_BENDING_B1: f64 = -0.7657;
+pub const FE_END_LOG_COMPLIANCE_ACUTE: f64 = 7.495;
+pub const FE_END_LOG_COMPLIANCE_OBTUSE: f64 = -2.944;
 
-/// Coupling of neighbouring slices of one tooth (Pasternak shear layer): decay length `length`
-/// [m] in the middle of the face, reduced towards the free face ends as
-/// ℓ(d) = ℓ·(1 − end_reduction·e^{−d/end_length}), d the distance to the nearer face end.
-/// end_reduction = 0 is the uniform Pasternak layer.
+/// Coupling of neighbouring slices of one tooth along the face, a plate strip on the tooth's
+/// elastic foundation: K = diag(k_i) + shear + bending, λ = K⁻¹, with
+/// * k_i = 1/c_i the local slice stiffnesses, c_i multiplied by
+///   exp(end_log_compliance[0]·e^{−z/E} + end_log_compliance[1]·e^{−(b−z)/E}), E =
+///   `end_compliance_length` (the acute and obtuse face-end corners of a helical flank),
+/// * shear (Pasternak, Ajmi & Velex 2005): (ℓ(z)/Δz)²·k̄ between slices i, i+1, decay length
+///   `length` in mid-face, reduced towards the free ends as ℓ(d) = ℓ·(1 − end_reduction·e^{−d/end_length})
+///   (end_reduction = 0: uniform),
+/// * bending (a beam along the face, 4th-order coupling): (ℓ_b/Δz)⁴·k̄ on the second difference
+///   of slices i−1, i, i+1, ℓ_b = `bending_per_thickness` × their mean chordal tooth thickness at
+///   the load point (0: none); free ends (no moment, no shear).
+///
+/// A uniform load sees the local stiffnesses only (no coupling term strains under it). With the
+/// bending term the deflection is flat under the load and the free ends are softer, as a plate's.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SliceCoupling {
     pub length: f64,
     pub end_reduction: f64,
     pub end_length: f64,
+    pub bending_per_thickness: f64,
+    /// ln of the compliance factor at the face end z = 0 ([0]) and z = b ([1]).
+    pub end_log_compliance: [f64; 2],
+    pub end_compliance_length: f64,
 }
 
 impl SliceCoupling {
-    /// Uniform Pasternak layer of decay length `length`.
+    /// Uniform Pasternak layer of decay length `length` (the model before the FE calibration).
     pub fn uniform(length: f64) -> SliceCoupling {
         SliceCoupling {
             length,
             end_reduction: 0.0,
             end_length: 1.0,
+            bending_per_thickness: 0.0,
+            end_log_compliance: [0.0; 2],
+            end_compliance_length: 1.0,
         }
     }
 
@@ -297,27 +323,65 @@ impl SliceCoupling {
             self.length * (1.0 - self.end_reduction * (-d / self.end_length).exp())
         }
     }
+
+    /// Compliance factor of the slice at face position z on a face of width b.
+    #[inline]
+    pub fn end_factor(&self, z: f64, b: f64) -> f64 {
+        let e = self.end_compliance_length;
+        (self.end_log_compliance[0] * (-z / e).exp()
+            + self.end_log_compliance[1] * (-(b - z) / e).exp())
+        .exp()
+    }
 }
 
-/// Resolved coupling. `slice_coupling_length` > 0: that uniform decay length (the model before the
-/// FE calibration; ℓ = whole depth reproduces the former default exactly). 0 (auto): the FE
-/// calibration for the gear's own geometry, ℓ = h·(L0 + L1·tan|β|) with the face-end reduction.
-pub fn slice_coupling(p: &Params) -> SliceCoupling {
+/// Face end (0: z = 0, 1: z = b) where the loaded flank of `gear` meets the end face at an acute
+/// angle. The flank normal lies in the plane of action, normal to the contact lines
+/// g = const − z·tan β_b (β ≥ 0, `PairGeometry::contact_position`), and points from the pinion to
+/// the wheel on the pinion's drive flank: its axial component is +sin β_b there, so the pinion's
+/// drive flank is obtuse at z = b and acute at z = 0; the wheel's normal is the opposite one; a
+/// left hand (β < 0) mirrors the face, and the coast flank (the tooth turned about its centre line)
+/// swaps the ends. Spur: 0 (both corners are right angles).
+pub fn acute_face_end(p: &Params, gear: Gear) -> usize {
+    let mut end = match gear {
+        Gear::Pinion => 0,
+        Gear::Wheel => 1,
+    };
+    if p.helix_angle < 0.0 {
+        end = 1 - end;
+    }
+    if p.flank == Flank::Coast {
+        end = 1 - end;
+    }
+    end
+}
+
+/// Resolved coupling of `gear`'s teeth. `slice_coupling_length` > 0: that uniform decay length
+/// (the model before the FE calibration; ℓ = whole depth reproduces the former default exactly).
+/// 0 (auto): the FE calibration for the gear's own geometry (see `FE_SHEAR_LENGTH_S0`).
+pub fn slice_coupling(p: &Params, gear: Gear) -> SliceCoupling {
     if p.slice_coupling_length > 0.0 {
-        SliceCoupling::uniform(p.slice_coupling_length)
-    } else {
-        let h = whole_depth(p);
-        SliceCoupling {
-            length: h * (FE_COUPLING_L0 + FE_COUPLING_L1 * p.helix_angle.abs().tan()),
-            end_reduction: FE_COUPLING_END_REDUCTION,
-            end_length: FE_COUPLING_END_LENGTH * h,
-        }
+        return SliceCoupling::uniform(p.slice_coupling_length);
+    }
+    let h = whole_depth(p);
+    let t = p.helix_angle.abs().tan();
+    // base helix angle (ISO 21771): tan β_b = tan β · cos α_t
+    let tb = t * p.transverse_pressure_angle.cos();
+    let mut end_log_compliance = [FE_END_LOG_COMPLIANCE_OBTUSE * tb; 2];
+    end_log_compliance[acute_face_end(p, gear)] = FE_END_LOG_COMPLIANCE_ACUTE * tb;
+    SliceCoupling {
+        length: h * (FE_SHEAR_LENGTH_S0 + FE_SHEAR_LENGTH_S1 * t),
+        end_reduction: 0.0,
+        end_length: 1.0,
+        bending_per_thickness: (FE_BENDING_B0 + FE_BENDING_B1 * t).max(0.0),
+        end_log_compliance,
+        // mean axial overhang of the corner over the tooth height (spur: no end term)
+        end_compliance_length: if tb > 0.0 { 0.5 * h * tb } else { 1.0 },
     }
 }
 
 /// Resolved decay length of the slice coupling in the middle of the face [m] (`slice_coupling`).
 pub fn coupling_length(p: &Params) -> f64 {
-    slice_coupling(p).length
+    slice_coupling(p, Gear::Pinion).length
 }
 
 /// Flexibility matrix of one tooth over all `n` slices (row-major n×n), loads at the slice
@@ -326,24 +390,36 @@ pub fn coupling_length(p: &Params) -> f64 {
 /// ℓ²·k̄/Δz² (ℓ decay length, k̄ the mean local stiffness, Δz the slice pitch); λ = K⁻¹.
 /// A uniform load sees the uncoupled stiffness; a point load spreads as exp(−|z|/ℓ).
 pub fn tooth_flexibility(slice_compliance: &[f64], dz: f64, ell: f64, out: &mut [f64]) {
-    tooth_flexibility_coupled(slice_compliance, dz, &SliceCoupling::uniform(ell), out)
+    tooth_flexibility_coupled(slice_compliance, &[], dz, &SliceCoupling::uniform(ell), out)
 }
 
 /// `tooth_flexibility` with a face-position dependent decay length (`SliceCoupling`): the coupling
 /// between slices k and k+1 uses ℓ at their interface z = (k+1)·Δz, the face being n·Δz wide.
 pub fn tooth_flexibility_coupled(
     slice_compliance: &[f64],
+    slice_thickness: &[f64],
     dz: f64,
     coupling: &SliceCoupling,
     out: &mut [f64],
 ) {
     let n = slice_compliance.len();
+    let b = n as f64 * dz;
+    // local stiffnesses (with the face-end compliance of a helical flank)
+    let plain = coupling.end_log_compliance == [0.0; 2];
+    let ks: Vec<f64> = (0..n)
+        .map(|i| {
+            if plain {
+                1.0 / slice_compliance[i]
+            } else {
+                1.0 / (slice_compliance[i] * coupling.end_factor((i as f64 + 0.5) * dz, b))
+            }
+        })
+        .collect();
     let mut k = faer::Mat::<f64>::zeros(n, n);
     for i in 0..n {
-        k[(i, i)] = 1.0 / slice_compliance[i];
+        k[(i, i)] = ks[i];
     }
     let r0 = (coupling.length / dz).powi(2);
-    let b = n as f64 * dz;
     for i in 0..n.saturating_sub(1) {
         let r = if coupling.end_reduction == 0.0 {
             r0
@@ -351,11 +427,27 @@ pub fn tooth_flexibility_coupled(
             let z = (i + 1) as f64 * dz;
             (coupling.length_at(z.min(b - z)) / dz).powi(2)
         };
-        let kc = r * 0.5 * (1.0 / slice_compliance[i] + 1.0 / slice_compliance[i + 1]);
+        let kc = r * 0.5 * (ks[i] + ks[i + 1]);
         k[(i, i)] += kc;
         k[(i + 1, i + 1)] += kc;
         k[(i, i + 1)] -= kc;
         k[(i + 1, i)] -= kc;
+    }
+    if coupling.bending_per_thickness > 0.0 {
+        assert_eq!(slice_thickness.len(), n, "bending coupling needs the slice thicknesses");
+        // second difference (1, −2, 1) of slices i−1, i, i+1: kb·r·rᵀ
+        for i in 1..n.saturating_sub(1) {
+            let s = (slice_thickness[i - 1] + slice_thickness[i] + slice_thickness[i + 1]) / 3.0;
+            let rb = (coupling.bending_per_thickness * s / dz).powi(4);
+            let kb = rb * (ks[i - 1] + ks[i] + ks[i + 1]) / 3.0;
+            let idx = [i - 1, i, i + 1];
+            let w = [1.0, -2.0, 1.0];
+            for a in 0..3 {
+                for c in 0..3 {
+                    k[(idx[a], idx[c])] += kb * w[a] * w[c];
+                }
+            }
+        }
     }
     let llt = k
         .llt(faer::Side::Lower)
@@ -369,13 +461,14 @@ pub fn tooth_flexibility_coupled(
 }
 
 /// Point-load flexibility of one tooth along the face at a fixed profile position, from the
-/// slice model (`tooth_flexibility`) on a fine slicing: `per_width` is the normal compliance per
-/// unit face width [m²/N·(1/m)], the face [0, b] is cut into `n_fine` slices, a unit load at face
+/// slice model (`tooth_flexibility_coupled`) on a fine slicing: `per_width` is the normal
+/// compliance per unit face width [m²/N·(1/m)], `thickness` the chordal tooth thickness there, the face [0, b] is cut into `n_fine` slices, a unit load at face
 /// position `z_load[j]` acts on the slice containing it and the deflection is read at the slice
 /// containing `z_station[i]`. Returns λ row-major (stations × loads) [m/N]. As `n_fine` grows this
 /// tends to the continuous Pasternak Green's function (c/(2ℓ))·e^{−|z−z'|/ℓ} away from the ends.
 pub fn point_load_flexibility(
     per_width: f64,
+    thickness: f64,
     face_width: f64,
     coupling: &SliceCoupling,
     z_station: &[f64],
@@ -384,8 +477,9 @@ pub fn point_load_flexibility(
 ) -> Vec<f64> {
     let dz = face_width / n_fine as f64;
     let c = vec![per_width / dz; n_fine];
+    let t = vec![thickness; n_fine];
     let mut l = vec![0.0; n_fine * n_fine];
-    tooth_flexibility_coupled(&c, dz, coupling, &mut l);
+    tooth_flexibility_coupled(&c, &t, dz, coupling, &mut l);
     let slice = |z: f64| ((z / dz).floor().max(0.0) as usize).min(n_fine - 1);
     let mut out = Vec::with_capacity(z_station.len() * z_load.len());
     for &zs in z_station {
@@ -415,9 +509,10 @@ mod tests {
             length: 5e-3,
             end_reduction: 0.5,
             end_length: 2e-3,
+            ..SliceCoupling::uniform(5e-3)
         };
         let mut le = vec![0.0; 100];
-        tooth_flexibility_coupled(&c, 1e-3, &cpl, &mut le);
+        tooth_flexibility_coupled(&c, &[], 1e-3, &cpl, &mut le);
         for i in 0..10 {
             let d: f64 = (0..10).map(|j| le[i * 10 + j]).sum();
             assert!((d - 2e-9).abs() < 1e-12 * 2.0, "{d}");
@@ -428,5 +523,63 @@ mod tests {
         assert!(
             l[5 * 10 + 4] > 0.0 && l[5 * 10 + 4] < l[5 * 10 + 5] && l[5 * 10 + 2] < l[5 * 10 + 4]
         );
+    }
+
+    #[test]
+    fn bending_coupling_flattens_the_load_and_softens_the_free_ends() {
+        let n = 40;
+        let dz = 1e-3;
+        let c = vec![2e-9; n];
+        let ell = 4e-3;
+        let mut lp = vec![0.0; n * n];
+        tooth_flexibility(&c, dz, ell, &mut lp);
+        let mut cpl = SliceCoupling::uniform(ell);
+        cpl.bending_per_thickness = 0.5;
+        let t = vec![8e-3; n];
+        let mut l = vec![0.0; n * n];
+        tooth_flexibility_coupled(&c, &t, dz, &cpl, &mut l);
+        let sum = |m: &[f64], i: usize| m[i * n..(i + 1) * n].iter().sum::<f64>();
+        let m = n / 2;
+        for i in 0..n {
+            // symmetric; a uniform load sees the uncoupled compliance (no term strains under it)
+            for j in 0..n {
+                assert!((l[i * n + j] - l[j * n + i]).abs() < 1e-12 * l[m * n + m]);
+            }
+            assert!((sum(&l, i) - 2e-9).abs() < 1e-9 * 2e-9, "{i}");
+        }
+        // flatter under the load than the Pasternak cusp, and the free end softer relative to
+        // mid-face (a plate's free edge)
+        let near = |m_: &[f64]| m_[(m + 1) * n + m] / m_[m * n + m];
+        assert!(near(&l) > near(&lp), "{} {}", near(&l), near(&lp));
+        let end = |m_: &[f64]| m_[0] / m_[m * n + m];
+        assert!(end(&l) > end(&lp), "{} {}", end(&l), end(&lp));
+        // end compliance: the acute end (z = 0 here) softer, the other stiffer
+        cpl.end_log_compliance = [0.5, -0.5];
+        cpl.end_compliance_length = 2e-3;
+        let mut le = vec![0.0; n * n];
+        tooth_flexibility_coupled(&c, &t, dz, &cpl, &mut le);
+        assert!(le[0] > l[0] && le[n * n - 1] < l[n * n - 1]);
+        assert!((le[m * n + m] / l[m * n + m] - 1.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn acute_corner_follows_hand_gear_and_flank() {
+        let mut p = Params::preset("yuan2025").unwrap();
+        assert!(p.helix_angle > 0.0);
+        assert_eq!(acute_face_end(&p, Gear::Pinion), 0);
+        assert_eq!(acute_face_end(&p, Gear::Wheel), 1);
+        p.flank = Flank::Coast;
+        assert_eq!(acute_face_end(&p, Gear::Pinion), 1);
+        p.flank = Flank::Drive;
+        p.helix_angle = -p.helix_angle;
+        assert_eq!(acute_face_end(&p, Gear::Pinion), 1);
+        // the resolved couplings of the two gears are mirror images: pinion acute at z = b here
+        let (a, b) = (
+            slice_coupling(&p, Gear::Pinion),
+            slice_coupling(&p, Gear::Wheel),
+        );
+        assert_eq!(a.end_log_compliance[0], b.end_log_compliance[1]);
+        assert_eq!(a.end_log_compliance[1], b.end_log_compliance[0]);
+        assert!(a.end_log_compliance[1] > 0.0 && a.end_log_compliance[0] < 0.0);
     }
 }

@@ -188,6 +188,7 @@ pub fn coast_params(p: &Params) -> Params {
     // a measured deviation map describes the flank it was measured on (the drive flank)
     q.pinion.deviation_file = None;
     q.wheel.deviation_file = None;
+    q.flank = crate::params::Flank::Coast;
     q
 }
 

@@ -21,7 +21,7 @@ use crate::contact::{
 use crate::edge::{EdgeTable, blended_curvature};
 use crate::geometry::PairGeometry;
 use crate::params::Params;
-use crate::surface::{Surfaces, slice_positions};
+use crate::surface::{Gear, Surfaces, slice_positions};
 use faer::prelude::Solve;
 use std::fmt;
 
@@ -146,7 +146,8 @@ pub struct Ltca<'a> {
     /// any deflection: the chamfered face carries no load).
     face_fraction: Vec<f64>,
     dz: f64,
-    coupling: SliceCoupling,
+    /// Slice coupling of the pinion's and the wheel's teeth (their acute face ends differ).
+    coupling: [SliceCoupling; 2],
     e_star: f64,
     /// Nominal line load P_nom·cos β_b/b [N/m] (sets the contact width of edge contacts).
     w_nominal: f64,
@@ -196,7 +197,10 @@ impl<'a> Ltca<'a> {
                     .max(params.wheel.face_edge_chamfer),
             ),
             dz: geo.face_width / n as f64,
-            coupling: slice_coupling(params),
+            coupling: [
+                slice_coupling(params, Gear::Pinion),
+                slice_coupling(params, Gear::Wheel),
+            ],
             e_star: contact_modulus(params.young_modulus, params.poisson_ratio),
             w_nominal: geo.mesh_force_from_torque(params.input_torque) * geo.base_helix_angle.cos()
                 / geo.face_width,
@@ -248,6 +252,7 @@ impl<'a> Ltca<'a> {
         };
         let mut c1 = vec![0.0; n];
         let mut c2 = vec![0.0; n];
+        let (mut t1, mut t2) = (vec![0.0; n], vec![0.0; n]);
         let mut l1 = vec![0.0; n * n];
         let mut l2 = vec![0.0; n * n];
         // half the LoA extent of a contact line within one slice
@@ -289,11 +294,15 @@ impl<'a> Ltca<'a> {
             // local slice compliances along the whole tooth (clamped to the active profile outside it)
             for k in 0..n {
                 let g = gs[k].clamp(a, e);
-                c1[k] = self.pinion.per_width(geo.pinion_roll(g)) / self.dz;
-                c2[k] = self.wheel.per_width(geo.wheel_roll(g)) / self.dz;
+                let (r1, r2) = (geo.pinion_roll(g), geo.wheel_roll(g));
+                c1[k] = self.pinion.per_width(r1) / self.dz;
+                c2[k] = self.wheel.per_width(r2) / self.dz;
+                // chordal tooth thickness at the load point (bending length of the coupling)
+                t1[k] = 2.0 * self.pinion.half_thickness(r1);
+                t2[k] = 2.0 * self.wheel.half_thickness(r2);
             }
-            tooth_flexibility_coupled(&c1, self.dz, &self.coupling, &mut l1);
-            tooth_flexibility_coupled(&c2, self.dz, &self.coupling, &mut l2);
+            tooth_flexibility_coupled(&c1, &t1, self.dz, &self.coupling[0], &mut l1);
+            tooth_flexibility_coupled(&c2, &t2, self.dz, &self.coupling[1], &mut l2);
             let start = pos.g.len();
             let m = active.len();
             let mut block = vec![0.0; m * m];

@@ -154,6 +154,18 @@ pub struct Params {
     /// Drivetrain coupling parameters (issue 8; `crate::drivetrain`).
     #[serde(default)]
     pub drive: DriveParams,
+    /// Which flanks these parameters describe (set by `drivetrain::coast_params`; not a table
+    /// parameter): the acute and obtuse face-end corners of a helical flank swap between the two.
+    #[serde(skip)]
+    pub flank: Flank,
+}
+
+/// Drive or coast flank of the teeth.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Flank {
+    #[default]
+    Drive,
+    Coast,
 }
 
 /// Drivetrain coupling: backlash, shafts, attached inertia, flange start values, coast-flank
@@ -534,7 +546,7 @@ const TOP_PARAMS: [ParamSpec; 28] = [
         1e-5,
         1.0,
         true,
-        "decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated fit in the tooth whole depth and helix angle with a face-end reduction, docs/calibration.md)",
+        "decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated fit in the tooth whole depth and helix angle, with face-end corner modes, docs/calibration.md)",
         |p| p.slice_coupling_length
     ),
     p!(
@@ -1275,6 +1287,7 @@ impl Params {
             load_levels: 0,
             load_max_factor: n,
             drive: DriveParams::default(),
+            flank: Flank::Drive,
         }
     }
 

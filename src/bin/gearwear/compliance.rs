@@ -26,18 +26,30 @@ pub struct ComplianceArgs {
     /// Override the resolved coupling: length of the face-end reduction [m].
     #[arg(long)]
     pub end_length: Option<f64>,
+    /// Override the resolved coupling: bending length of the plate-strip coupling per chordal
+    /// tooth thickness at the load point (0 = none).
+    #[arg(long)]
+    pub bending_per_thickness: Option<f64>,
+    /// Override the resolved coupling: ln of the compliance factor at z = 0 and z = b, "q0,qb".
+    #[arg(long, value_delimiter = ',')]
+    pub end_log_compliance: Option<Vec<f64>>,
+    /// Override the resolved coupling: decay length of the end compliance [m].
+    #[arg(long)]
+    pub end_compliance_length: Option<f64>,
     /// Number of slices across the face for the point-load flexibility.
     #[arg(long, default_value_t = 400)]
     pub n_fine: usize,
 }
 
 pub fn run(a: &ComplianceArgs) -> CliResult {
-    use gearwear::compliance::{ComplianceTable, point_load_flexibility, slice_coupling};
+    use gearwear::compliance::{
+        ComplianceTable, point_load_flexibility, slice_coupling,
+    };
     let p = a.config.params()?;
     let geo = gearwear::geometry::PairGeometry::new(&p)?;
-    let g = match a.gear.as_str() {
-        "pinion" => &geo.pinion,
-        "wheel" => &geo.wheel,
+    let (g, which) = match a.gear.as_str() {
+        "pinion" => (&geo.pinion, gearwear::surface::Gear::Pinion),
+        "wheel" => (&geo.wheel, gearwear::surface::Gear::Wheel),
         other => return Err(format!("--gear: '{other}' is not pinion or wheel").into()),
     };
     if a.n_fine < 2 {
@@ -59,7 +71,7 @@ pub fn run(a: &ComplianceArgs) -> CliResult {
         }
     }
     let table = ComplianceTable::new(g, &geo, &p, 96);
-    let mut coupling = slice_coupling(&p);
+    let mut coupling = slice_coupling(&p, which);
     if let Some(v) = a.coupling_length {
         coupling.length = v;
     }
@@ -69,13 +81,32 @@ pub fn run(a: &ComplianceArgs) -> CliResult {
     if let Some(v) = a.end_length {
         coupling.end_length = v;
     }
+    if let Some(v) = a.bending_per_thickness {
+        coupling.bending_per_thickness = v;
+    }
+    if let Some(v) = &a.end_log_compliance {
+        if v.len() != 2 || !v.iter().all(|x| x.is_finite()) {
+            return Err(format!("--end-log-compliance: {v:?}: give two finite numbers q0,qb").into());
+        }
+        coupling.end_log_compliance = [v[0], v[1]];
+    }
+    if let Some(v) = a.end_compliance_length {
+        coupling.end_compliance_length = v;
+    }
     if !(coupling.length > 0.0
         && coupling.end_length > 0.0
-        && (0.0..1.0).contains(&coupling.end_reduction))
+        && (0.0..1.0).contains(&coupling.end_reduction)
+        && coupling.bending_per_thickness >= 0.0
+        && coupling.end_compliance_length > 0.0)
     {
         return Err(format!(
-            "coupling: length {} m and end length {} m must be > 0, end reduction {} in [0, 1)",
-            coupling.length, coupling.end_length, coupling.end_reduction
+            "coupling: length {} m, end length {} m and end compliance length {} m must be > 0, \
+             end reduction {} in [0, 1), bending per thickness {} >= 0",
+            coupling.length,
+            coupling.end_length,
+            coupling.end_compliance_length,
+            coupling.end_reduction,
+            coupling.bending_per_thickness
         )
         .into());
     }
@@ -86,10 +117,13 @@ pub fn run(a: &ComplianceArgs) -> CliResult {
         .map(|&r| table.per_width_foundation(r))
         .collect();
     let mut flex = Vec::new();
+    let mut thickness = Vec::new();
     for &roll in &a.rolls {
         let c = table.per_width(roll);
         per_width.push(c);
-        let l = point_load_flexibility(c, geo.face_width, &coupling, &a.faces, &a.faces, a.n_fine);
+        let t = 2.0 * table.half_thickness(roll);
+        thickness.push(t);
+        let l = point_load_flexibility(c, t, geo.face_width, &coupling, &a.faces, &a.faces, a.n_fine);
         let n = a.faces.len();
         flex.push(
             (0..n)
@@ -103,6 +137,10 @@ pub fn run(a: &ComplianceArgs) -> CliResult {
         "slice_coupling_length": coupling.length,
         "slice_coupling_end_reduction": coupling.end_reduction,
         "slice_coupling_end_length": coupling.end_length,
+        "slice_coupling_bending_per_thickness": coupling.bending_per_thickness,
+        "chordal_tooth_thickness": thickness,
+        "slice_coupling_end_log_compliance": coupling.end_log_compliance,
+        "slice_coupling_end_compliance_length": coupling.end_compliance_length,
         "face_width": geo.face_width,
         "rolls": a.rolls,
         "faces": a.faces,

@@ -124,8 +124,24 @@ pub fn info(config: &ConfigArgs, json: bool) -> CliResult {
 
 /// SI values of `gearwear info --json` under self-explanatory keys.
 fn info_json(p: &gearwear::Params, g: &gearwear::geometry::PairGeometry) -> serde_json::Value {
-    let gear = |x: &gearwear::geometry::GearGeometry| {
+    use gearwear::compliance::{acute_face_end, slice_coupling};
+    use gearwear::surface::Gear;
+    // FE-calibrated slice coupling (docs/calibration.md): its lengths and end compliances depend
+    // on the pair's whole depth and helix angle only; which face end is acute depends on the gear
+    let coupling = slice_coupling(p, Gear::Pinion);
+    let acute = acute_face_end(p, Gear::Pinion);
+    let acute_end = |which: Gear| {
+        if p.helix_angle == 0.0 {
+            "none"
+        } else if acute_face_end(p, which) == 0 {
+            "z=0"
+        } else {
+            "z=b"
+        }
+    };
+    let gear = |x: &gearwear::geometry::GearGeometry, which: Gear| {
         serde_json::json!({
+            "drive_flank_acute_face_end": acute_end(which),
             "teeth": x.teeth,
             "profile_shift": x.profile_shift,
             "reference_diameter": 2.0 * x.reference_radius,
@@ -168,12 +184,16 @@ fn info_json(p: &gearwear::Params, g: &gearwear::geometry::PairGeometry) -> serd
         "bottom_clearance_coefficient": p.bottom_clearance_coefficient,
         "young_modulus": p.young_modulus,
         "poisson_ratio": p.poisson_ratio,
-        "slice_coupling_length": gearwear::compliance::slice_coupling(p).length,
-        "slice_coupling_end_reduction": gearwear::compliance::slice_coupling(p).end_reduction,
-        "slice_coupling_end_length": gearwear::compliance::slice_coupling(p).end_length,
+        "slice_coupling_length": coupling.length,
+        "slice_coupling_end_reduction": coupling.end_reduction,
+        "slice_coupling_end_length": coupling.end_length,
+        "slice_coupling_bending_per_thickness": coupling.bending_per_thickness,
+        "slice_coupling_acute_end_log_compliance": coupling.end_log_compliance[acute],
+        "slice_coupling_obtuse_end_log_compliance": coupling.end_log_compliance[1 - acute],
+        "slice_coupling_end_compliance_length": coupling.end_compliance_length,
         "n_face": p.n_face,
-        "pinion": gear(&g.pinion),
-        "wheel": gear(&g.wheel),
+        "pinion": gear(&g.pinion, Gear::Pinion),
+        "wheel": gear(&g.wheel, Gear::Wheel),
     })
 }
 
