@@ -168,15 +168,17 @@ def errors(fe: FeData, lam_s):
     return np.array(kap), np.array(dsh), np.array(dec), np.concatenate(res)
 
 
-def fit(fe: FeData):
+def fit(fe):
     """Least squares over (shear/h, bending/thickness) (spur) or (shear/h, bending/thickness, ln
-    compliance factor at the acute and the obtuse end) (helical)."""
+    compliance factor at the acute and the obtuse end) (helical); `fe` one FeData or a list of
+    gears of the same geometry class (fitted jointly)."""
     from scipy.optimize import least_squares
 
-    spur = fe.acute is None
+    fes = fe if isinstance(fe, list) else [fe]
+    spur = fes[0].acute is None
 
     def r(p):
-        return errors(fe, fe.slice_model(fe.coupling(*p))[1])[3]
+        return np.concatenate([errors(f, f.slice_model(f.coupling(*p))[1])[3] for f in fes])
 
     x0 = [0.5, 0.75] + ([] if spur else [0.5, -0.5])
     lb = [0.0, 0.0] + ([] if spur else [-5.0, -5.0])
@@ -203,8 +205,11 @@ def main():
             beta = abs(fe.info["helix_angle"])
             print(f"{fe.preset} {fe.gear}: h = {fe.h*1e3:.3f} mm, beta = {np.degrees(beta):.1f} deg: " + ", ".join(f"{v:.4f}" for v in x))
         # constants of src/compliance.rs: beta = 0 from FZG C, the slopes in tan|beta| (tan|beta_b|
-        # for the end compliance) from the yuan2025 pinion (the wheel validates)
-        x0, x1 = pars[("flodin-spur", "pinion")], pars[("yuan2025", "pinion")]
+        # for the end compliance) from the yuan2025 pinion and wheel fitted together (one
+        # geometry class: same module, depth and helix angle)
+        x0 = pars[("flodin-spur", "pinion")]
+        x1 = fit([fe for fe in fes if fe.preset == "yuan2025"])
+        print("yuan2025 pinion + wheel jointly: " + ", ".join(f"{v:.4f}" for v in x1))
         t = np.tan(abs(fes[1].info["helix_angle"]))
         tb = np.tan(abs(fes[1].info["base_helix_angle"]))
         print("\nRust constants (src/compliance.rs):")

@@ -266,15 +266,16 @@ pub fn whole_depth(p: &Params) -> f64 {
 /// * end compliance of a helical flank: the acute corner softer, the obtuse one stiffer, by
 ///   exp(Q·t_b) at the end, over the mean axial overhang of the corner ½·h·t_b.
 ///
-/// Fitted on the FZG C pinion (β = 0: S0, B0) and the yuan2025 pinion (β = 15°: S1, B1, Q); the
-/// yuan2025 wheel is the validation case. Two helix angles and one tooth-height ratio
-/// (h = 2.25 m_n) only: outside β ∈ [0°, 15°] the fit is an extrapolation.
+/// Fitted on the FZG C pinion (β = 0: S0, B0) and the yuan2025 pinion and wheel together
+/// (β = 15°: S1, B1, Q); the FZG helical pinion (β = 5°) is the validation case. Two helix angles
+/// and one tooth-height ratio (h = 2.25 m_n) only: outside β ∈ [0°, 15°] the fit is an
+/// extrapolation.
 pub const FE_SHEAR_LENGTH_S0: f64 = 0.5508;
-pub const FE_SHEAR_LENGTH_S1: f64 = 0.3288;
+pub const FE_SHEAR_LENGTH_S1: f64 = 0.3488;
 pub const FE_BENDING_B0: f64 = 0.7397;
-pub const FE_BENDING_B1: f64 = -0.7657;
-pub const FE_END_LOG_COMPLIANCE_ACUTE: f64 = 7.495;
-pub const FE_END_LOG_COMPLIANCE_OBTUSE: f64 = -2.944;
+pub const FE_BENDING_B1: f64 = -0.8346;
+pub const FE_END_LOG_COMPLIANCE_ACUTE: f64 = 7.819;
+pub const FE_END_LOG_COMPLIANCE_OBTUSE: f64 = -3.071;
 
 /// Coupling of neighbouring slices of one tooth along the face, a plate strip on the tooth's
 /// elastic foundation: K = diag(k_i) + shear + bending, λ = K⁻¹, with
@@ -434,7 +435,11 @@ pub fn tooth_flexibility_coupled(
         k[(i + 1, i)] -= kc;
     }
     if coupling.bending_per_thickness > 0.0 {
-        assert_eq!(slice_thickness.len(), n, "bending coupling needs the slice thicknesses");
+        assert_eq!(
+            slice_thickness.len(),
+            n,
+            "bending coupling needs the slice thicknesses"
+        );
         // second difference (1, −2, 1) of slices i−1, i, i+1: kb·r·rᵀ
         for i in 1..n.saturating_sub(1) {
             let s = (slice_thickness[i - 1] + slice_thickness[i] + slice_thickness[i + 1]) / 3.0;

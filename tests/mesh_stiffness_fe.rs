@@ -43,7 +43,7 @@ fn mean_tangent_stiffness(l: &Ltca, force: f64, positions: usize) -> f64 {
 /// profile positions; scripts/fe_calibrate.py prints them per position from tests/data/fe_*.csv,
 /// tests/compliance_fe.rs `level_ratio_is_as_documented` guards their range). The FZG C wheel
 /// has no FE run and takes the pinion's value.
-const KAPPA: [(&str, f64, f64); 2] = [("flodin-spur", 0.71, 0.71), ("yuan2025", 0.71, 0.65)];
+const KAPPA: [(&str, f64, f64); 2] = [("flodin-spur", 0.685, 0.685), ("yuan2025", 0.592, 0.560)];
 
 #[test]
 fn mesh_stiffness_calibrated_vs_iso_vs_fe_level() {

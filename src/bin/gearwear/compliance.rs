@@ -42,9 +42,7 @@ pub struct ComplianceArgs {
 }
 
 pub fn run(a: &ComplianceArgs) -> CliResult {
-    use gearwear::compliance::{
-        ComplianceTable, point_load_flexibility, slice_coupling,
-    };
+    use gearwear::compliance::{ComplianceTable, point_load_flexibility, slice_coupling};
     let p = a.config.params()?;
     let geo = gearwear::geometry::PairGeometry::new(&p)?;
     let (g, which) = match a.gear.as_str() {
@@ -86,7 +84,9 @@ pub fn run(a: &ComplianceArgs) -> CliResult {
     }
     if let Some(v) = &a.end_log_compliance {
         if v.len() != 2 || !v.iter().all(|x| x.is_finite()) {
-            return Err(format!("--end-log-compliance: {v:?}: give two finite numbers q0,qb").into());
+            return Err(
+                format!("--end-log-compliance: {v:?}: give two finite numbers q0,qb").into(),
+            );
         }
         coupling.end_log_compliance = [v[0], v[1]];
     }
@@ -123,7 +123,15 @@ pub fn run(a: &ComplianceArgs) -> CliResult {
         per_width.push(c);
         let t = 2.0 * table.half_thickness(roll);
         thickness.push(t);
-        let l = point_load_flexibility(c, t, geo.face_width, &coupling, &a.faces, &a.faces, a.n_fine);
+        let l = point_load_flexibility(
+            c,
+            t,
+            geo.face_width,
+            &coupling,
+            &a.faces,
+            &a.faces,
+            a.n_fine,
+        );
         let n = a.faces.len();
         flex.push(
             (0..n)
