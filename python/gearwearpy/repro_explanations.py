@@ -36,29 +36,37 @@ EXPLANATIONS = {
         "contact-stress map sits on the root row of the pinion at the start of the active profile, at a face end, which every "
         "contact line crosses at the same mesh phase; the map's maximum is the stress at that phase, not the peak dynamic force. "
         "With the rounded tip edges (issue 9) that corner is where the wheel's rounded tip edge makes extended contact (before A) "
-        "and the entering corner slice, loaded alone on its tooth, is stiffened by the slice coupling. With our primary resonance "
-        "at 3625 r/min (row 5.1), 4000 r/min lies on its falling side, and the phase at which the root is loaded is not the phase "
-        "of the force peak. The paper's maps are not quantified in the text beyond 'gradually increases'."
+        "and the entering corner slice, loaded alone on its tooth, is held by its unloaded neighbours through the slice coupling. "
+        "With our primary resonance at 3625 r/min (row 5.1), 4000 r/min lies on its falling side, and the phase at which the root "
+        "is loaded is not the phase of the force peak. The paper's maps are not quantified in the text beyond 'gradually increases'."
+    ),
+    "5.11a": (
+        "The stress and wear maps share their pattern (root and tip bands high, the pitch band low), but the correlation lands on "
+        "the criterion's edge: 0.48–0.55 (0.54–0.61 before the plate-strip coupling of issue 10). Per passage the Archard wear is "
+        "k·w·λ·4/π (σ_H·a = 2w/π, see 4.1): it follows the line load times the sliding coefficient, which is zero at the pitch "
+        "line and largest at root and tip, while σ_H ∝ √(w/ρ) follows the curvature: the two maps differ by that factor, and "
+        "the coupling change of issue 10 moved the load along the face enough to take the correlation across 0.5. 'Similar "
+        "pattern' holds qualitatively; the 0.5 threshold is our criterion, not the paper's."
     ),
     "5.14a": (
         "The map is smooth except at the start of the driving gear's active profile at the face ends: the first profile row "
-        "carries a stress step of about a fifth of the maximum (the root-row peak of Figs. 7a, 10a). This is where each contact "
-        "line enters the zone at the pinion root. Since issue 9 the wheel's tip edge is rounded (0.5 mm) and the contact enters "
-        "off the line of action before A, so the line load is no longer cut off at A; what remains is the face-end corner: the "
-        "first slice of an entering contact line is loaded alone on its tooth and the slice coupling (Pasternak layer, "
-        "`slice_coupling_length`, calibrated on branch fe) makes it stiffer than a slice of a fully loaded tooth. Away from that "
-        "corner the distribution has no abrupt change, as the paper says."
+        "carries a stress step of 16 % of the maximum (criterion 15 %; the root-row peak of Figs. 7a, 10a). This is where each "
+        "contact line enters the zone at the pinion root. Since issue 9 the wheel's tip edge is rounded (0.5 mm) and the contact "
+        "enters off the line of action before A, so the line load is no longer cut off at A; what remains is the face-end corner: "
+        "the first slice of an entering contact line is loaded alone on its tooth and the slice coupling (the FE-calibrated plate "
+        "strip of issue 10) makes it stiffer than a slice of a fully loaded tooth. Away from that corner the distribution has no "
+        "abrupt change, as the paper says."
     ),
     "5.17": (
-        "The tip relief does lower the driving-gear stress at the root band by about a quarter and at the tip band by less than 10 % "
-        "(criterion 0.9x). The relief (20 µm over 13 mm) is smaller than the static mesh deflection at 3200 N m (static TE mean "
-        "≈ 24 µm, `gearwear ltca`), so the relieved zone still comes into contact under load and carries a reduced but "
-        "substantial load; the tip band also picks up load redistributed from the shortened contact."
+        "The tip relief lowers the driving-gear stress at the root band by 15 % (760 vs 893 MPa) but not at the tip band (660 vs "
+        "648 MPa, +2 %; criterion 0.9x for both). The relief (20 µm over 13 mm) is smaller than the static mesh deflection at "
+        "3200 N m (static TE mean ≈ 24 µm, `gearwear ltca`), so the relieved zone still comes into contact under load and carries "
+        "a reduced but substantial load; the tip band also picks up load redistributed from the shortened contact."
     ),
     "5.23": (
         "The unmodified flank's maximum wear sits at the root corner of a face end (the mesh-in corner, where each contact line "
         "enters; with the rounded tip edges of issue 9 the wheel edge loads it in extended contact before A, and the entering "
-        "corner slice is stiffened by the slice coupling, see 5.14a), which exceeds the rest of the map. The lead crown relieves "
+        "corner slice is held by the slice coupling, see 5.14a), which exceeds the rest of the map. The lead crown relieves "
         "that corner, so its maximum (in the middle of the face, rows 5.20–5.21) stays below the unmodified corner peak. Without "
         "the two face-end slices (for information in the row) the crowned flank wears more than the unmodified one at every "
         "snapshot, as in the paper. In the quick run (8 slices) the corner peak is weaker and the paper's order holds, which is "
@@ -71,45 +79,30 @@ EXPLANATIONS = {
         "which the root wear of the pinion (µm) opens, so the entering pair's contribution to the stiffness drops. With sharp edges "
         "the pair entered at A with its full compliance regardless of the wear. The modified pairs stay below 3.1 %."
     ),
-    "5.33": (
-        "With tip relief the 1st harmonic decreases and the 3rd increases as stated; the 2nd rises from 0 to 7 M (0.153 → 0.172 µm) "
-        "and then stays flat (0.171 µm at 15 M, −0.6 %), which the monotonic criterion counts as a disagreement (before issue 9 it rose "
-        "by 0.2–4 % per snapshot). The rounded tip edges (0.5 mm) make the relieved tip zones start and end their contact off the "
-        "line of action; the worn, relieved tip then shortens the effective contact at high wear, which holds the 2nd harmonic "
-        "back. A change of 0.001 µm is far inside what the table interpolation and the slice count move: read it as 'rises, then flat'."
-    ),
     "5.30": (
-        "The 2nd and 3rd harmonics increase as stated; the 1st harmonic of the unmodified pair falls from the start (0.513 → 0.508 µm "
-        "at 1 M, −1 %, then −35 % at 15 M) instead of first rising. Before issues 9 and 10 this row agreed only by a +0.3 % rise from "
-        "0 to 1 M (it was listed as a borderline agreement). The rounded tip edges (issue 9) already relieve the entry and exit of "
-        "each pair, and the FE-calibrated slice coupling (issue 10) spreads the root/tip load less along the face, so the first µm "
-        "of root and tip wear acts as additional profile relief from the first snapshot on: 'flat, then decreasing' became "
-        "'decreasing'."
+        "The 2nd and 3rd harmonics increase as stated; the 1st harmonic of the unmodified pair does not first rise: it stays flat "
+        "from 0 to 1 M (0.451 → 0.451 µm, −0.02 %) and then falls (−30 % at 15 M). Before issues 9 and 10 this row agreed only by a "
+        "+0.3 % rise from 0 to 1 M (it was listed as a borderline agreement). The rounded tip edges (issue 9) already relieve the "
+        "entry and exit of each pair, and the FE-calibrated slice coupling (issue 10) holds the entering and leaving face-end "
+        "slices, so the first µm of root and tip wear acts as additional profile relief from the first snapshot on: 'up, then "
+        "down' became 'flat, then down'."
     ),
     "5.31": (
-        "The 2nd and 3rd harmonic resonances increase as stated; the primary resonance peak falls from the start (2.39 → 2.37 µm at "
-        "1 M, then −37 % at 15 M) instead of first rising. It follows the 1st STE harmonic (row 5.30), and the same reason applies: "
-        "before issues 9 and 10 it agreed by a +0.06 % rise only (a borderline agreement); with rounded tip edges and the "
-        "calibrated coupling the early wear relieves the profile from the first snapshot on."
-    ),    "5.29": (
-        "For the unmodified pair the STE peak-to-peak stays within ±3 % up to 15 M cycles (a slight dip at 1–7 M, +3 % at 15 M); "
-        "the low-speed RMS DTE dips by 0.5 % at 1 M and then rises (+13 % at 15 M). So the vibration does grow with wear, but not "
-        "'gradually' from the start, and the STE fluctuation hardly changes. Wear at root and tip acts like a progressive profile "
-        "relief; with the worn depths of this model (row 5.14) it first evens out the load transfer and only later raises the "
-        "fluctuation. "
-        "How far along the 0–15 M axis such a trend turns depends on the absolute wear depth, i.e. on k₀, which the paper takes "
-        "from Janakiraman et al. (2014) without stating its value (preset: 5.4e-18 m²/N)."
-    ),
-    "5.32": (
-        "With tip relief the STE fluctuation falls by about a third between 0 and 15 M cycles (the 1st harmonic drops to a quarter, "
+        "The 2nd and 3rd harmonic resonances increase as stated; the primary resonance peak does not first rise: 2.11 → 2.10 µm "
+        "at 1 M, then −31 % at 15 M. It follows the 1st STE harmonic (row 5.30), and the same reason applies: before issues 9 and "
+        "10 it agreed by a +0.06 % rise only (a borderline agreement); with rounded tip edges and the calibrated coupling the "
+        "early wear relieves the profile from the first snapshot on."
+    ),    "5.32": (
+        "With tip relief the STE fluctuation falls by 43 % between 0 and 15 M cycles (the 1st harmonic drops to 29 %, "
         "row 5.33), not 'little'. The 20 µm relief is short of the optimum for 3200 N m (deflection ≈ 24 µm); the wear at root and "
         "tip adds relief and brings the STE closer to the optimum. The paper's 'small change' implies less wear or a relief already "
         "near its optimum; both depend on inputs it leaves open (k₀, and the dynamic/static load)."
     ),
     "5.34": (
-        "The primary resonance falls strongly (agrees), but the second-harmonic resonance peak stays flat (−5 %) instead of rising, "
-        "although the 2nd and 3rd STE harmonics grow slightly (row 5.33). In this linear-excitation model the harmonic resonances "
-        "follow the STE harmonics of their order; a few per cent growth of h2 and h3 does not give a 'significant' increase."
+        "The primary resonance falls strongly (agrees), but the second-harmonic resonance peak grows by 5 % only (0.814 → 0.852 µm, "
+        "with a dip from 7 to 15 M) instead of 'significantly', and the criterion asks for a monotonic rise. The 2nd and 3rd STE "
+        "harmonics grow by 23 % and 61 % (row 5.33). In this linear-excitation model the harmonic resonances follow the STE "
+        "harmonics of their order; the peak's few per cent are not the 'significant' increase the paper reports."
     ),
     "5.36": (
         "All three harmonics grow strongly from 0 to 15 M (×2.7–4.8) as in the paper, but the 1st harmonic dips by 7 % at 1 M "
@@ -121,27 +114,29 @@ EXPLANATIONS = {
         "by 7 % at 1 M, following the 1st STE harmonic (row 5.36); the strict monotonic criterion marks it as disagreeing."
     ),
     "5.38": (
-        "With bias the STE fluctuation decreases monotonically up to 15 M (−48 %); the low-speed RMS DTE does first decrease and then "
-        "increase slightly (7 → 15 M), as in the paper. The bias (35 µm at the corners) plus the root/tip wear act together as "
-        "additional relief; the STE minimum the paper sees within 15 M lies beyond 15 M in this model, a matter of the absolute wear "
-        "depth (k₀, see 5.29)."
+        "With bias the STE fluctuation decreases monotonically up to 15 M (−47 %), and so does the low-speed RMS DTE (−41 %): "
+        "neither reaches the minimum the paper sees within 15 M. The bias (35 µm at the corners) plus the root/tip wear act "
+        "together as additional relief; the STE minimum lies beyond 15 M in this model, a matter of the absolute wear depth (k₀, "
+        "which the paper takes from Janakiraman et al. (2014) without stating its value; preset 5.4e-18 m²/N)."
     ),
     "5.39": (
-        "The 1st harmonic decreases monotonically (no minimum within 15 M, see 5.38); the 2nd harmonic first decreases and then "
-        "grows ×4.5 from 1 M to 15 M, so 'gradually increases' holds from 1 M on but not from 0 M."
+        "The 1st harmonic decreases monotonically (no minimum within 15 M, see 5.38); the 2nd harmonic first decreases (0.066 → "
+        "0.019 µm at 7 M) and then grows ×3.8 to 0.072 µm at 15 M, so 'gradually increases' holds from 7 M on but not from 0 M; "
+        "the 3rd harmonic grows from 1 M on."
     ),
     "5.40": (
-        "The primary resonance near our 3600 r/min decreases monotonically, following the 1st STE harmonic (row 5.39), and the "
-        "2nd-harmonic resonance near 2075 r/min dips and partly recovers (−21 % net) instead of growing: the resonance peaks follow "
-        "the STE harmonics of their order, whose trends are explained in 5.38–5.39."
+        "The primary resonance near our 3575 r/min decreases monotonically, following the 1st STE harmonic (row 5.39), and so "
+        "does the 2nd-harmonic resonance near 2075 r/min (−44 %) instead of growing. It follows the 2nd STE harmonic's dip "
+        "(row 5.39: 0.066 → 0.019 µm at 7 M) and does not recover by 15 M although the harmonic does; the bias pair's 2nd STE "
+        "harmonic is a tenth of its 1st, so the 2nd-harmonic peak also carries the falling primary's tail."
     ),
     "6.2": (
         "Signs per variant: the lead crown agrees fully (both peaks rise, far more than for the unmodified pair); tip relief agrees "
-        "on the primary (weakened) but not on the 2nd harmonic (flat); for the unmodified pair the 2nd harmonic rises as stated but "
-        "the primary falls; for bias both fall. In this model the wear at root and tip acts as progressive profile relief and "
-        "reduces the 1st STE harmonic for all flanks that start with edge contact at the root/tip (unmodified, tip relief, bias); "
-        "the details per variant are in 5.29–5.40. For the unmodified pair the paper's own Sect. 5.2.2 says the main resonance "
-        "'first increases and then decreases', which is what row 5.31 finds; the conclusion's 'rise' contradicts it."
+        "on both, the 2nd harmonic barely (+4.6 %); for the unmodified pair the 2nd harmonic rises as stated but the primary falls; "
+        "for bias both fall. In this model the wear at root and tip acts as progressive profile relief and reduces the 1st STE "
+        "harmonic for all flanks that start with edge contact at the root/tip (unmodified, tip relief, bias); the details per "
+        "variant are in 5.29–5.40. For the unmodified pair the paper's own Sect. 5.2.2 says the main resonance 'first increases "
+        "and then decreases', which row 5.31 finds flat, then decreasing; the conclusion's 'rise' contradicts it."
     ),
     "discussion": (
         "**What agrees.** The location and ranking of the driving-gear wear (root, driving > driven by about the tooth ratio), the "
