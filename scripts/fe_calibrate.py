@@ -29,7 +29,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 EXE = os.path.join(os.environ.get("CARGO_TARGET_DIR", os.path.join(ROOT, "target")), "release", "gearwear")
 DATA = os.path.join(ROOT, "tests", "data")
 FIG = os.path.join(ROOT, "docs", "figures")
-CASES = [("flodin-spur", "pinion"), ("yuan2025", "pinion"), ("yuan2025", "wheel")]
+# the three calibration gears and the validation case (flodin-helical, beta = 5 deg, not fitted)
+CASES = [("flodin-spur", "pinion"), ("yuan2025", "pinion"), ("yuan2025", "wheel"), ("flodin-helical", "pinion")]
 
 
 def data_file(preset, gear):
@@ -215,7 +216,7 @@ def main():
         print("\nRust constants (src/compliance.rs):")
         print(f"FE_SHEAR_LENGTH_S0 = {x0[0]:.4f}; FE_SHEAR_LENGTH_S1 = {(x1[0] - x0[0]) / t:.4f}")
         print(f"FE_BENDING_B0 = {x0[1]:.4f}; FE_BENDING_B1 = {(x1[1] - x0[1]) / t:.4f}")
-        print(f"FE_END_LOG_COMPLIANCE_ACUTE = {x1[2] / tb:.4f}; FE_END_LOG_COMPLIANCE_OBTUSE = {x1[3] / tb:.4f}")
+        print(f"FE_END_LOG_COMPLIANCE_ACUTE = {x1[2]:.4f}; FE_END_LOG_COMPLIANCE_OBTUSE = {x1[3]:.4f}")
     print("\n## Resolved default (gearwear's auto coupling) against FE")
     summary = []
     for fe in fes:
@@ -247,7 +248,7 @@ def figures(summary):
 
     os.makedirs(FIG, exist_ok=True)
     # diagonal comparison (mid profile) and decay along the face
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7))
+    fig, axes = plt.subplots(2, len(summary), figsize=(4.4 * len(summary), 7))
     for col, (fe, j, lam_s, lam_0, kap) in enumerate(summary):
         a = len(fe.rolls) // 2
         ax = axes[0, col]

@@ -263,19 +263,20 @@ pub fn whole_depth(p: &Params) -> f64 {
 /// * shear (Pasternak) length ℓ = h·(S0 + S1·t) and bending length ℓ_b = (B0 + B1·t)·s of the
 ///   plate-strip coupling along the face ([`SliceCoupling`]), s the local chordal tooth thickness
 ///   at the load point (a plate's bending length scales with its thickness),
-/// * end compliance of a helical flank: the acute corner softer, the obtuse one stiffer, by
-///   exp(Q·t_b) at the end, over the mean axial overhang of the corner ½·h·t_b.
+/// * end compliance of a helical flank: the acute corner softer, the obtuse one stiffer, by the
+///   factor exp(Q) at the end (Q independent of β), decaying over the corner's mean axial
+///   overhang ½·h·t_b (so the term vanishes with β).
 ///
 /// Fitted on the FZG C pinion (β = 0: S0, B0) and the yuan2025 pinion and wheel together
-/// (β = 15°: S1, B1, Q); the FZG helical pinion (β = 5°) is the validation case. Two helix angles
-/// and one tooth-height ratio (h = 2.25 m_n) only: outside β ∈ [0°, 15°] the fit is an
-/// extrapolation.
+/// (β = 15°: S1, B1, Q); the FZG helical pinion (flodin-helical, β = 5°, not fitted) validates the
+/// interpolation in β. One tooth-height ratio (h = 2.25 m_n) only: outside β ∈ [0°, 15°] the fit
+/// is an extrapolation.
 pub const FE_SHEAR_LENGTH_S0: f64 = 0.5508;
 pub const FE_SHEAR_LENGTH_S1: f64 = 0.3488;
 pub const FE_BENDING_B0: f64 = 0.7397;
 pub const FE_BENDING_B1: f64 = -0.8346;
-pub const FE_END_LOG_COMPLIANCE_ACUTE: f64 = 7.819;
-pub const FE_END_LOG_COMPLIANCE_OBTUSE: f64 = -3.071;
+pub const FE_END_LOG_COMPLIANCE_ACUTE: f64 = 1.9686;
+pub const FE_END_LOG_COMPLIANCE_OBTUSE: f64 = -0.7733;
 
 /// Coupling of neighbouring slices of one tooth along the face, a plate strip on the tooth's
 /// elastic foundation: K = diag(k_i) + shear + bending, λ = K⁻¹, with
@@ -367,8 +368,11 @@ pub fn slice_coupling(p: &Params, gear: Gear) -> SliceCoupling {
     let t = p.helix_angle.abs().tan();
     // base helix angle (ISO 21771): tan β_b = tan β · cos α_t
     let tb = t * p.transverse_pressure_angle.cos();
-    let mut end_log_compliance = [FE_END_LOG_COMPLIANCE_OBTUSE * tb; 2];
-    end_log_compliance[acute_face_end(p, gear)] = FE_END_LOG_COMPLIANCE_ACUTE * tb;
+    let mut end_log_compliance = [0.0; 2];
+    if tb > 0.0 {
+        end_log_compliance = [FE_END_LOG_COMPLIANCE_OBTUSE; 2];
+        end_log_compliance[acute_face_end(p, gear)] = FE_END_LOG_COMPLIANCE_ACUTE;
+    }
     SliceCoupling {
         length: h * (FE_SHEAR_LENGTH_S0 + FE_SHEAR_LENGTH_S1 * t),
         end_reduction: 0.0,

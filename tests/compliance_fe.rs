@@ -262,10 +262,13 @@ fn compare(preset: &str, gear: &str, coupling: Option<SliceCoupling>) -> Errors 
     out
 }
 
-const CASES: [(&str, &str); 3] = [
+/// The calibration gears and the validation case (flodin-helical, β = 5°: not fitted, it checks
+/// the interpolation of the constants in β).
+const CASES: [(&str, &str); 4] = [
     ("flodin-spur", "pinion"),
     ("yuan2025", "pinion"),
     ("yuan2025", "wheel"),
+    ("flodin-helical", "pinion"),
 ];
 
 /// The tolerances: diagonal ±10 %, decay ±15 % (absolute, in units of the diagonal), over
