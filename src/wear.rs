@@ -185,10 +185,19 @@ pub fn passage_with_coefficient(c: &NodeConstants, w: f64, coefficient: f64) -> 
 /// [u_new, u_old) backward (empty: lo > hi).
 #[inline]
 fn reached_nodes(n: usize, u_old: f64, u_new: f64) -> (i64, i64) {
+    // most points reach no node in a step: the first candidate decides before the second floor
     let (lo, hi) = if u_new >= u_old {
-        (fast_floor(u_old) + 1, fast_floor(u_new))
+        let lo = fast_floor(u_old) + 1;
+        if !(lo as f64 <= u_new) {
+            return (1, 0);
+        }
+        (lo, fast_floor(u_new))
     } else {
-        (-fast_floor(-u_new), -fast_floor(-u_old) - 1)
+        let hi = -fast_floor(-u_old) - 1;
+        if !(hi as f64 >= u_new) {
+            return (1, 0);
+        }
+        (-fast_floor(-u_new), hi)
     };
     (lo.max(0), hi.min(n as i64 - 1))
 }
@@ -577,123 +586,268 @@ impl WearModel {
         let f_old = phase_old - m_old;
         let shift = (m_new - m_old) as i64;
         let omega07 = omega_p.abs().powf(0.7);
-        // regime limits in w per unit c_w (see GearNodes::c_w; exact shortcuts of the powf)
-        let w_boundary = (2.0 * omega07).powf(1.0 / 0.13);
-        let w_full_film = (omega07 / 4.0).powf(1.0 / 0.13);
-        let cos_bb = self.cos_bb;
-        let weights = [
+        let st = SweepStep {
+            omega07,
+            // regime limits in w per unit c_w (see GearNodes::c_w; exact shortcuts of the powf)
+            w_boundary: (2.0 * omega07).powf(1.0 / 0.13),
+            w_full_film: (omega07 / 4.0).powf(1.0 / 0.13),
+            k0,
+            threshold,
+        };
+        // speed ratio mate/own of each gear (Eq. 10: λ = |1 − ω_mate R_mate/(ω_own R_own)|)
+        let (ratio_p, ratio_w) = (omega_g / omega_p, omega_p / omega_g);
+        let (weight_p, weight_w) = (
             acceleration / self.pinion.teeth,
             acceleration / self.wheel.teeth,
-        ];
-        let [loads_old, loads_new] = loads;
-        let [lengths_old, lengths_new] = lengths;
-        let inv_dg = [1.0 / self.pinion.dg, 1.0 / self.wheel.dg];
-        // speed ratio mate/own of each gear (Eq. 10: λ = |1 − ω_mate R_mate/(ω_own R_own)|)
-        let speed_ratio = [omega_g / omega_p, omega_p / omega_g];
-        // row p (nf values) of a slot table, zeros outside the `pairs` slots
-        let zero_row = &self.zero_row[..nf];
-        let row = |l, p| slot_row(l, zero_row, p, pairs, nf);
-        let mut reached = false;
-        let mut crossings = 0u64;
-        let dphi = phase_new - phase_old;
+        );
+        let rows = SweepRows {
+            g0: &self.g0,
+            loads,
+            lengths,
+            zero_row: &self.zero_row[..nf],
+            pairs,
+            shift,
+            // slots with a table row at either end (others carry no load)
+            p_first: (-shift).min(0),
+            p_last: (pairs as i64 - 1).max(pairs as i64 - 1 - shift),
+            g_shift: f_old * pitch,
+            pitch,
+            dphi: phase_new - phase_old,
+            cos_bb: self.cos_bb,
+        };
         // both gears' nodes lie at the same LoA positions g_lo + j·dg (the wheel's in reverse
         // profile order): find the crossings once per slot and apply them to both flanks
         let (pn, wn) = (&self.pinion, &self.wheel);
         let shared = pn.n_profile == wn.n_profile
             && (pn.g_lo - wn.g_lo).abs() <= 1e-12 * pn.g_lo.abs().max(1.0)
             && (pn.dg - wn.dg).abs() <= 1e-12 * pn.dg;
-        let gear_sets: &[&[u8]] = if shared { &[&[0, 1]] } else { &[&[0], &[1]] };
-        // slots with a table row at either end (others carry no load)
-        let (p_first, p_last) = (
-            (-shift).min(0),
-            (pairs as i64 - 1).max(pairs as i64 - 1 - shift),
-        );
-        for gears in gear_sets {
-            let (g_lo, inv, n_prof) = {
-                let n = if gears[0] == 0 {
-                    &self.pinion
-                } else {
-                    &self.wheel
-                };
-                (n.g_lo, inv_dg[gears[0] as usize], n.n_profile)
-            };
-            // node coordinate u = (g − g_lo)/dg of slot p: u_old = u0 + p·su, u_new = u_old + du
-            let su = pitch * inv;
-            let du = dphi * su;
-            let inv_du = 1.0 / du;
-            // each (slot, slice) reaches its own nodes (|Δ| < 1 pitch): the order of the loops
-            // does not change any sum; reached_nodes alone decides which nodes are crossed
-            for p_old in p_first..=p_last {
-                let (lo_old, lo_new) = (row(loads_old, p_old), row(loads_new, p_old + shift));
-                let (le_old, le_new) = (row(lengths_old, p_old), row(lengths_new, p_old + shift));
-                let rows = lo_old
-                    .iter()
-                    .zip(lo_new)
-                    .zip(le_old.iter().zip(le_new))
-                    .zip(&self.g0);
-                for (k, (((&l0, &l1), (&b0, &b1)), &g0k)) in rows.enumerate() {
-                    if !(l0 > 0.0 || l1 > 0.0) {
+        let pinion = NodeView::new(&mut self.pinion, &mut surfaces.pinion, ratio_p, weight_p);
+        let wheel = NodeView::new(&mut self.wheel, &mut surfaces.wheel, ratio_w, weight_w);
+        let (reached, crossings) = if shared {
+            rows.sweep([pinion, wheel], &st)
+        } else {
+            let (rp, cp) = rows.sweep([pinion], &st);
+            let (rw, cw) = rows.sweep([wheel], &st);
+            (rp || rw, cp + cw)
+        };
+        self.crossings += crossings;
+        reached
+    }
+}
+
+/// W^−0.13 of the film thickness (Eq. 15). Not inlined: keeps the powf behind its branch.
+#[inline(never)]
+fn film_load_factor(w: f64) -> f64 {
+    w.powf(-0.13)
+}
+
+/// Per-call constants of the passages of [`WearModel::accumulate_sweep`].
+struct SweepStep {
+    omega07: f64,
+    /// Regime limits in w per unit c_w (see [`GearNodes::c_w`]).
+    w_boundary: f64,
+    w_full_film: f64,
+    k0: f64,
+    threshold: f64,
+}
+
+/// Film regime of a crossing from the exact c_w shortcuts of [`GearNodes::c_w`].
+#[derive(Clone, Copy, PartialEq)]
+enum Regime {
+    /// λ < ½: k = k₀.
+    Boundary,
+    /// λ ≥ 4: k = 0.
+    FullFilm,
+    /// ½ ≤ λ < 4: λ from w^−0.13 (Eq. 15).
+    Mixed,
+}
+
+/// One gear's node fields and live wear for a sweep: slices of one length n_profile·n_face (one
+/// bounds check per crossing), the speed ratio mate/own and the passage weight A/z.
+struct NodeView<'a> {
+    c_w: &'a [f64],
+    c_p: &'a [f64],
+    c_a: &'a [f64],
+    c_f: &'a [f64],
+    radius_ratio: &'a [f64],
+    stress: &'a mut [f64],
+    sliding: &'a mut [f64],
+    coefficient: &'a mut [f64],
+    wear: &'a mut [f64],
+    applied: &'a [f64],
+    /// Grid of the nodes: g_j = g_lo + j·dg, 1/dg.
+    g_lo: f64,
+    inv_dg: f64,
+    reversed: bool,
+    n_profile: usize,
+    n_face: usize,
+    speed_ratio: f64,
+    weight: f64,
+}
+
+impl<'a> NodeView<'a> {
+    #[inline(always)]
+    fn new(
+        nodes: &'a mut GearNodes,
+        grid: &'a mut FlankGrid,
+        speed_ratio: f64,
+        weight: f64,
+    ) -> NodeView<'a> {
+        let n = nodes.n_profile * nodes.n_face;
+        NodeView {
+            c_w: &nodes.c_w[..n],
+            c_p: &nodes.c_p[..n],
+            c_a: &nodes.c_a[..n],
+            c_f: &nodes.c_f[..n],
+            radius_ratio: &nodes.radius_ratio[..n],
+            stress: &mut nodes.stress[..n],
+            sliding: &mut nodes.sliding[..n],
+            coefficient: &mut nodes.coefficient[..n],
+            wear: &mut grid.wear[..n],
+            applied: &grid.wear_applied[..n],
+            g_lo: nodes.g_lo,
+            inv_dg: 1.0 / nodes.dg,
+            reversed: nodes.reversed,
+            n_profile: nodes.n_profile,
+            n_face: nodes.n_face,
+            speed_ratio,
+            weight,
+        }
+    }
+
+    /// Field index of node j (ascending LoA order) of slice k.
+    #[inline(always)]
+    fn index(&self, j: usize, k: usize) -> usize {
+        let i = if self.reversed {
+            self.n_profile - 1 - j
+        } else {
+            j
+        };
+        i * self.n_face + k
+    }
+
+    #[inline(always)]
+    fn regime(&self, idx: usize, w: f64, st: &SweepStep) -> Regime {
+        let cw = self.c_w[idx];
+        if w > cw * st.w_boundary {
+            Regime::Boundary
+        } else if w <= cw * st.w_full_film {
+            Regime::FullFilm
+        } else {
+            Regime::Mixed
+        }
+    }
+
+    /// One passage at node `idx` with line load w (Eqs. 8–13), sliding from the actual speeds;
+    /// `w_film` = w^−0.13 when the regime is mixed. Returns true if the live wear reached the
+    /// threshold.
+    #[inline(always)]
+    fn pass(&mut self, idx: usize, w: f64, w_film: f64, regime: Regime, st: &SweepStep) -> bool {
+        let c = NodeConstants {
+            slide: (1.0 - self.speed_ratio * self.radius_ratio[idx]).abs(),
+            c_p: self.c_p[idx],
+            c_a: self.c_a[idx],
+            c_f: self.c_f[idx],
+        };
+        let coefficient = match regime {
+            Regime::Boundary => st.k0,
+            Regime::FullFilm => 0.0,
+            Regime::Mixed => tri::priest_taylor(c.c_f * st.omega07 * w_film, st.k0),
+        };
+        let ps = passage_with_coefficient(&c, w, coefficient);
+        self.stress[idx] = ps.stress;
+        self.sliding[idx] = ps.sliding;
+        self.coefficient[idx] = ps.coefficient;
+        let wv = self.wear[idx] + ps.depth * self.weight;
+        self.wear[idx] = wv;
+        wv - self.applied[idx] >= st.threshold
+    }
+}
+
+/// The contact points of one [`WearModel::accumulate_sweep`] call: slot rows at both step ends and
+/// the motion of the mesh.
+struct SweepRows<'a> {
+    g0: &'a [f64],
+    loads: [&'a [f64]; 2],
+    lengths: [&'a [f64]; 2],
+    zero_row: &'a [f64],
+    pairs: usize,
+    /// Slot p at the start is slot p + shift at the end.
+    shift: i64,
+    p_first: i64,
+    p_last: i64,
+    /// frac(Φ_old)·p_bt [m].
+    g_shift: f64,
+    pitch: f64,
+    dphi: f64,
+    cos_bb: f64,
+}
+
+impl SweepRows<'_> {
+    /// Passages of every node the contact points reach, on the N gears whose nodes share the LoA
+    /// positions of `views[0]` (grid g_lo, dg of that gear). Returns (threshold reached,
+    /// crossings).
+    #[inline(always)]
+    fn sweep<const N: usize>(&self, mut views: [NodeView<'_>; N], st: &SweepStep) -> (bool, u64) {
+        let nf = self.g0.len();
+        let (g_lo, inv, n_prof) = (views[0].g_lo, views[0].inv_dg, views[0].n_profile);
+        // node coordinate u = (g − g_lo)/dg of slot p: u_old = u0 + p·su, u_new = u_old + du
+        let su = self.pitch * inv;
+        let du = self.dphi * su;
+        let inv_du = 1.0 / du;
+        let row = |l, p| slot_row(l, self.zero_row, p, self.pairs, nf);
+        let [loads_old, loads_new] = self.loads;
+        let [lengths_old, lengths_new] = self.lengths;
+        let mut reached = false;
+        let mut crossings = 0u64;
+        // each (slot, slice) reaches its own nodes (|Δ| < 1 pitch): the order of the loops
+        // does not change any sum; reached_nodes alone decides which nodes are crossed
+        for p_old in self.p_first..=self.p_last {
+            let p_new = p_old + self.shift;
+            let (lo_old, lo_new) = (row(loads_old, p_old), row(loads_new, p_new));
+            let (le_old, le_new) = (row(lengths_old, p_old), row(lengths_new, p_new));
+            let rows = lo_old
+                .iter()
+                .zip(lo_new)
+                .zip(le_old.iter().zip(le_new))
+                .zip(self.g0);
+            for (k, (((&l0, &l1), (&b0, &b1)), &g0k)) in rows.enumerate() {
+                if !(l0 > 0.0 || l1 > 0.0) {
+                    continue;
+                }
+                let u0 = (g0k + self.g_shift - g_lo) * inv;
+                let u_old = u0 + p_old as f64 * su;
+                let (lo, hi) = reached_nodes(n_prof, u_old, u_old + du);
+                if lo > hi {
+                    continue;
+                }
+                for j in lo..hi + 1 {
+                    let j = j as usize;
+                    // load and length interpolated at the crossing: fraction (u_j − u_old)/du
+                    let frac = (j as f64 - u_old) * inv_du;
+                    let f = l0 + (l1 - l0) * frac;
+                    let len = b0 + (b1 - b0) * frac;
+                    if !(f > 0.0 && len > 0.0) {
                         continue;
                     }
-                    let u0 = (g0k + f_old * pitch - g_lo) * inv;
-                    let u_old = u0 + p_old as f64 * su;
-                    let (lo, hi) = reached_nodes(n_prof, u_old, u_old + du);
-                    for j in lo..hi + 1 {
-                        let j = j as usize;
-                        // load and length interpolated at the crossing: fraction (u_j − u_old)/du
-                        let frac = (j as f64 - u_old) * inv_du;
-                        let f = l0 + (l1 - l0) * frac;
-                        let len = b0 + (b1 - b0) * frac;
-                        if !(f > 0.0 && len > 0.0) {
-                            continue;
-                        }
-                        let w = f * cos_bb / len;
-                        // node index and film regime factor c_w of each gear's node
-                        let mut node_idx = [0usize; 2];
-                        let mut node_cw = [0.0f64; 2];
-                        for (s, &gear) in gears.iter().enumerate() {
-                            let nodes = if gear == 0 { &self.pinion } else { &self.wheel };
-                            node_idx[s] = nodes.profile_index(j) * nf + k;
-                            node_cw[s] = nodes.c_w[node_idx[s]];
-                        }
-                        // W^-0.13 of the film (Eq. 15) only if a gear's node is in the mixed
-                        // regime: evaluated once per crossing, not speculatively per gear
-                        let mixed = node_cw[..gears.len()]
-                            .iter()
-                            .any(|&cw| !(w > cw * w_boundary) && !(w <= cw * w_full_film));
-                        let w_film = if mixed { w.powf(-0.13) } else { f64::NAN };
-                        for (s, &gear) in gears.iter().enumerate() {
-                            let (nodes, grid) = if gear == 0 {
-                                (&mut self.pinion, &mut surfaces.pinion)
-                            } else {
-                                (&mut self.wheel, &mut surfaces.wheel)
-                            };
-                            crossings += 1;
-                            let (idx, cw) = (node_idx[s], node_cw[s]);
-                            let mut c = nodes.constants(idx);
-                            c.slide =
-                                (1.0 - speed_ratio[gear as usize] * nodes.radius_ratio[idx]).abs();
-                            let ps = if w > cw * w_boundary {
-                                passage_with_coefficient(&c, w, k0)
-                            } else if w <= cw * w_full_film {
-                                passage_with_coefficient(&c, w, 0.0)
-                            } else {
-                                passage_with_film(&c, w, omega07, w_film, k0)
-                            };
-                            nodes.stress[idx] = ps.stress;
-                            nodes.sliding[idx] = ps.sliding;
-                            nodes.coefficient[idx] = ps.coefficient;
-                            let wv = grid.wear[idx] + ps.depth * weights[gear as usize];
-                            grid.wear[idx] = wv;
-                            if wv - grid.wear_applied[idx] >= threshold {
-                                reached = true;
-                            }
-                        }
+                    let w = f * self.cos_bb / len;
+                    let idx: [usize; N] = std::array::from_fn(|s| views[s].index(j, k));
+                    let regime: [Regime; N] =
+                        std::array::from_fn(|s| views[s].regime(idx[s], w, st));
+                    // W^-0.13 of the film (Eq. 15) only if a gear's node is in the mixed
+                    // regime: evaluated once per crossing, not speculatively per gear
+                    let w_film = if regime.contains(&Regime::Mixed) {
+                        film_load_factor(w)
+                    } else {
+                        f64::NAN
+                    };
+                    for (s, view) in views.iter_mut().enumerate() {
+                        reached |= view.pass(idx[s], w, w_film, regime[s], st);
                     }
+                    crossings += N as u64;
                 }
             }
         }
-        self.crossings += crossings;
-        reached
+        (reached, crossings)
     }
 }
