@@ -444,6 +444,19 @@ impl State {
         inp: &StepInput,
         coast: Option<&CoastMesh>,
     ) {
+        self.step_sided_with(s, nm, inp, || coast.copied())
+    }
+
+    /// [`State::step_sided`] with the coast mesh term evaluated only when the drive flank is not
+    /// in contact (same result; saves the coast table look-up of every drive-flank step).
+    #[inline]
+    pub fn step_sided_with(
+        &mut self,
+        s: &Structure,
+        nm: &Newmark,
+        inp: &StepInput,
+        coast: impl FnOnce() -> Option<CoastMesh>,
+    ) {
         let mut b = [0.0; NDOF];
         let mut cpart = [0.0; NDOF];
         for i in 0..NDOF {
@@ -476,7 +489,7 @@ impl State {
             for i in 0..NDOF {
                 x[i] += coef * nm.dv[i];
             }
-        } else if let Some(c) = coast {
+        } else if let Some(c) = coast() {
             let bm_c = c.k * c.e + inp.c_m * vcp;
             let sk_c = c.k + nm.a1 * inp.c_m;
             let vy_c = vx0 + bm_c * nm.vdv;

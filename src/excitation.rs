@@ -64,11 +64,20 @@ pub struct MeshTables {
     pub candidate_end: f64,
 }
 
+/// `x.rem_euclid(1.0)` without the fmod loop (its cost grows with |x|, e.g. an unwrapped phase of
+/// many revolutions): x − ⌊x⌋ is the same single rounding of the same exact value; a zero result
+/// takes the sign of x as fmod's does. Identical for every x, including ±0, NaN and ±∞.
+#[inline]
+pub fn phase_fraction(x: f64) -> f64 {
+    let r = x - x.floor();
+    if r == 0.0 { 0.0f64.copysign(x) } else { r }
+}
+
 /// Index and weight of the phase bracket: value = v[i]·(1−t) + v[next]·t; `wrap` is true when
 /// next is position 0 of the following cycle (pair slots shift by one).
 #[inline]
 pub fn phase_bracket(positions: usize, phase: f64) -> (usize, usize, f64, bool) {
-    let u = phase.rem_euclid(1.0) * positions as f64;
+    let u = phase_fraction(phase) * positions as f64;
     let i = (u as usize).min(positions - 1);
     let t = u - i as f64;
     if i + 1 == positions {
@@ -312,7 +321,7 @@ impl MeshTables {
         let (ps, ns) = (self.pairs, self.slices);
         let m = ps * ns;
         debug_assert!(out.len() >= m);
-        let phase = phase.rem_euclid(1.0);
+        let phase = phase_fraction(phase);
         let (i0, i1, t, wrap) = phase_bracket(self.positions, phase);
         let l0 = self.load_levels[0];
         let ltop = self.load_levels[nl - 1];
@@ -389,7 +398,7 @@ impl MeshTables {
     pub fn mean_stiffness(&self, force: f64) -> f64 {
         let n = self.positions;
         (0..n)
-            .map(|i| self.excitation(i as f64 / n as f64, force).0)
+            .map(|i| self.interp_ij(&self.stiffness, i as f64 / n as f64, force))
             .sum::<f64>()
             / n as f64
     }
@@ -429,6 +438,44 @@ mod tests {
             .collect();
         let h = harmonic_amplitudes(&c, 3);
         assert!(h[0].abs() < 1e-12 && (h[1] - 3.0).abs() < 1e-12 && h[2].abs() < 1e-12);
+    }
+
+    #[test]
+    fn phase_fraction_is_rem_euclid_bit_for_bit() {
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            -3.0,
+            1e-300,
+            -1e-300,
+            -1e-17,
+            -f64::EPSILON / 4.0,
+            1.0 - f64::EPSILON / 2.0,
+            -(1.0 - f64::EPSILON / 2.0),
+            2f64.powi(52) + 1.0,
+            -2f64.powi(60),
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        // unwrapped phases of many revolutions, both signs
+        let mut x = 0.123456789;
+        for _ in 0..2000 {
+            xs.push(x);
+            xs.push(-x);
+            x = if x > 1e17 { x * 1e-17 + 0.3 } else { x * 1.37 + 0.01 };
+        }
+        for x in xs {
+            let (a, b) = (phase_fraction(x), x.rem_euclid(1.0));
+            assert!(
+                a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                "{x:e}: {a:e} vs {b:e}"
+            );
+        }
     }
 
     #[test]

@@ -21,7 +21,7 @@
 
 use crate::drivetrain::{self, Coupling, Flanges, Shafts};
 use crate::dynamics::{self, CoastMesh, Newmark, State, StepInput, Structure};
-use crate::excitation::MeshTables;
+use crate::excitation::{MeshTables, phase_fraction};
 use crate::geometry::PairGeometry;
 use crate::params::{ParamError, Params, Variability};
 use crate::surface::{Gear, Surfaces};
@@ -303,7 +303,7 @@ impl Simulation {
     /// Coast phase φ_c ∈ [0, 1) for drive phase φ (see [`drivetrain::coast_mirror_phase`]).
     #[inline]
     pub fn coast_phase(&self, phase: f64) -> f64 {
-        (self.coast_mirror - phase).rem_euclid(1.0)
+        phase_fraction(self.coast_mirror - phase)
     }
     /// Unwrapped mesh phase [base pitches]: rig from the step index, coupled from the pinion angle.
     pub fn mesh_phase_unwrapped(&self) -> f64 {
@@ -359,14 +359,7 @@ impl Simulation {
     /// Coast mesh term at drive phase φ and load level p (> 0), if the coast flanks exist.
     #[inline]
     fn coast_mesh(&self, phase: f64, p: f64) -> Option<CoastMesh> {
-        let ph = self.coast_phase(phase);
-        self.coast.as_ref().map(|c| {
-            let (k, e) = c.tables.excitation(ph, p);
-            CoastMesh {
-                k,
-                e: -self.backlash - e,
-            }
-        })
+        coast_mesh_of(&self.coast, self.coast_mirror, self.backlash, phase, p)
     }
 
     /// Put the dynamic state into static equilibrium at the current phase and input torque
@@ -419,7 +412,7 @@ impl Simulation {
     pub fn phase(&self) -> f64 {
         match self.coupling {
             Coupling::Rig => self.step_in_mesh as f64 / self.params.steps_per_mesh as f64,
-            _ => self.mesh_phase_unwrapped().rem_euclid(1.0),
+            _ => phase_fraction(self.mesh_phase_unwrapped()),
         }
     }
     /// Internal step size [s]: rig at the current input speed; coupled from the current pinion
@@ -601,14 +594,18 @@ impl Simulation {
 
     /// One Newmark step of the two-sided mesh (Eqs. 4–7) with the excitation k_m, e_m and the
     /// shaft torques of either coupling; refreshes the wear's point loads first if they are stale.
+    /// The coast mesh term (drive phase `phase`, load level `p`) is looked up only if the drive
+    /// flank leaves contact.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn integrate_mesh(
         &mut self,
         k_m: f64,
         e_m: f64,
         t_p: f64,
         t_g: f64,
-        coast: Option<&CoastMesh>,
+        phase: f64,
+        p: f64,
         wear_on: bool,
     ) {
         let inp = StepInput {
@@ -621,8 +618,11 @@ impl Simulation {
         if wear_on && !self.loads_valid {
             self.refresh_loads();
         }
+        let (coast, mirror, backlash) = (&self.coast, self.coast_mirror, self.backlash);
         self.state
-            .step_sided(&self.structure, &self.newmark, &inp, coast);
+            .step_sided_with(&self.structure, &self.newmark, &inp, || {
+                coast_mesh_of(coast, mirror, backlash, phase, p)
+            });
     }
 
     /// One internal Newmark step plus the wear of that step.
@@ -638,11 +638,10 @@ impl Simulation {
         let phase_new = s_new as f64 / spm as f64;
         let p_abs = p_static.abs();
         let (k_m, e_m) = self.tables.excitation(phase_new, p_abs);
-        let coast = self.coast_mesh(phase_new, p_abs);
         let t_p = self.params.input_torque;
         let t_g = t_p * self.geo.wheel.base_radius / self.geo.pinion.base_radius;
         let wear_on = self.params.wear.enabled == 1;
-        self.integrate_mesh(k_m, e_m, t_p, t_g, coast.as_ref(), wear_on);
+        self.integrate_mesh(k_m, e_m, t_p, t_g, phase_new, p_abs, wear_on);
         if self.state.flank == 0 && self.coast.is_none() && self.state.delta < -0.5 * self.backlash
         {
             // approaching the coast flanks: build them (used from the next step on)
@@ -731,15 +730,14 @@ impl Simulation {
             return false;
         }
         let (co, cn) = (mirror - ph_old, mirror - ph_new);
-        c.tables
-            .point_loads(cn.rem_euclid(1.0), force, &mut c.loads_next);
-        c.tables
-            .point_lengths(cn.rem_euclid(1.0), force, &mut c.lengths_next);
+        let cn_f = phase_fraction(cn);
+        c.tables.point_loads(cn_f, force, &mut c.loads_next);
+        c.tables.point_lengths(cn_f, force, &mut c.lengths_next);
         let m = c.tables.pairs * c.tables.slices;
         let any =
             c.loads[..m].iter().any(|&v| v > 0.0) || c.loads_next[..m].iter().any(|&v| v > 0.0);
         // unwrap the coast phases consistently with their fractional parts
-        let co_u = co.rem_euclid(1.0);
+        let co_u = phase_fraction(co);
         let cn_u = co_u + (cn - co);
         let reached = any
             && c.wear.accumulate_sweep(
@@ -790,9 +788,8 @@ impl Simulation {
         let two_pi = 2.0 * std::f64::consts::PI;
         let ph_old = self.state.q[3] * z1 / two_pi;
         let ph_pred = (self.state.q[3] + self.state.v[3] * h) * z1 / two_pi;
-        let phase = ph_pred.rem_euclid(1.0);
+        let phase = phase_fraction(ph_pred);
         let (k_m, e_m) = self.tables.excitation(phase, p);
-        let coast = self.coast_mesh(phase, p);
         let f = &self.flanges;
         let sh = &self.shafts;
         let t_p = match self.coupling {
@@ -802,7 +799,7 @@ impl Simulation {
         // output shaft on θ_g = −φ_w: −k(φ_b + θ_g) − c(w_b + θ̇_g)
         let t_g = -sh.k_out * f.phi_b_at(t_end) - sh.c_out * f.w_b;
         let wear_on = self.params.wear.enabled == 1;
-        self.integrate_mesh(k_m, e_m, t_p, t_g, coast.as_ref(), wear_on);
+        self.integrate_mesh(k_m, e_m, t_p, t_g, phase, p, wear_on);
         // table load level: |F| averaged over ten nominal mesh periods (first-order filter)
         let tau = 10.0 * self.params.steps_per_mesh as f64 * internal_dt(&self.params, &self.geo);
         self.p_op += (self.state.force.abs() - self.p_op) * (h / tau).min(1.0);
@@ -815,17 +812,12 @@ impl Simulation {
             return Ok(());
         }
         let (w_p, w_g) = (self.state.v[3], -self.state.v[7]);
-        self.tables.point_loads(
-            ph_new.rem_euclid(1.0),
-            self.state.force,
-            &mut self.loads_next,
-        );
-        self.tables.point_lengths(
-            ph_new.rem_euclid(1.0),
-            self.state.force,
-            &mut self.lengths_next,
-        );
-        let ph_old_u = ph_old.rem_euclid(1.0);
+        let ph_new_f = phase_fraction(ph_new);
+        self.tables
+            .point_loads(ph_new_f, self.state.force, &mut self.loads_next);
+        self.tables
+            .point_lengths(ph_new_f, self.state.force, &mut self.lengths_next);
+        let ph_old_u = phase_fraction(ph_old);
         let reached = self.wear.accumulate_sweep(
             &mut self.surfaces,
             self.tables.pairs,
@@ -867,7 +859,7 @@ impl Simulation {
     }
 
     fn refresh_loads(&mut self) {
-        let ph = self.phase().rem_euclid(1.0);
+        let ph = phase_fraction(self.phase());
         self.tables
             .point_loads(ph, self.state.force, &mut self.loads);
         self.tables
@@ -1103,6 +1095,25 @@ impl Simulation {
             Gear::Wheel => &self.wear.wheel,
         }
     }
+}
+
+/// Coast mesh term at drive phase φ and load level p (> 0) of the coast flanks, if they exist
+/// (mirror 2φ_C, see [`drivetrain::coast_mirror_phase`]).
+#[inline]
+fn coast_mesh_of(
+    coast: &Option<Box<CoastFlank>>,
+    mirror: f64,
+    backlash: f64,
+    phase: f64,
+    p: f64,
+) -> Option<CoastMesh> {
+    coast.as_ref().map(|c| {
+        let (k, e) = c.tables.excitation(phase_fraction(mirror - phase), p);
+        CoastMesh {
+            k,
+            e: -backlash - e,
+        }
+    })
 }
 
 /// Internal step Δt = T_mesh/steps_per_mesh with T_mesh = 2π/(z₁ω_p).

@@ -662,6 +662,18 @@ enum Regime {
     Mixed,
 }
 
+/// Film regime at line load w of a node with regime factor c_w.
+#[inline(always)]
+fn regime(w: f64, cw: f64, st: &SweepStep) -> Regime {
+    if w > cw * st.w_boundary {
+        Regime::Boundary
+    } else if w <= cw * st.w_full_film {
+        Regime::FullFilm
+    } else {
+        Regime::Mixed
+    }
+}
+
 /// One gear's node fields and live wear for a sweep: slices of one length n_profile·n_face (one
 /// bounds check per crossing), the speed ratio mate/own and the passage weight A/z.
 struct NodeView<'a> {
@@ -726,33 +738,25 @@ impl<'a> NodeView<'a> {
         i * self.n_face + k
     }
 
+    /// Wear coefficient k at node `idx` (Eq. 13) in `regime`; `w_film` = w^−0.13 when mixed.
     #[inline(always)]
-    fn regime(&self, idx: usize, w: f64, st: &SweepStep) -> Regime {
-        let cw = self.c_w[idx];
-        if w > cw * st.w_boundary {
-            Regime::Boundary
-        } else if w <= cw * st.w_full_film {
-            Regime::FullFilm
-        } else {
-            Regime::Mixed
+    fn wear_coefficient(&self, idx: usize, w_film: f64, regime: Regime, st: &SweepStep) -> f64 {
+        match regime {
+            Regime::Boundary => st.k0,
+            Regime::FullFilm => 0.0,
+            Regime::Mixed => tri::priest_taylor(self.c_f[idx] * st.omega07 * w_film, st.k0),
         }
     }
 
-    /// One passage at node `idx` with line load w (Eqs. 8–13), sliding from the actual speeds;
-    /// `w_film` = w^−0.13 when the regime is mixed. Returns true if the live wear reached the
-    /// threshold.
+    /// One passage at node `idx` with line load w and wear coefficient k (Eqs. 8–12), sliding
+    /// from the actual speeds. Returns true if the live wear reached the threshold.
     #[inline(always)]
-    fn pass(&mut self, idx: usize, w: f64, w_film: f64, regime: Regime, st: &SweepStep) -> bool {
+    fn pass(&mut self, idx: usize, w: f64, coefficient: f64, st: &SweepStep) -> bool {
         let c = NodeConstants {
             slide: (1.0 - self.speed_ratio * self.radius_ratio[idx]).abs(),
             c_p: self.c_p[idx],
             c_a: self.c_a[idx],
             c_f: self.c_f[idx],
-        };
-        let coefficient = match regime {
-            Regime::Boundary => st.k0,
-            Regime::FullFilm => 0.0,
-            Regime::Mixed => tri::priest_taylor(c.c_f * st.omega07 * w_film, st.k0),
         };
         let ps = passage_with_coefficient(&c, w, coefficient);
         self.stress[idx] = ps.stress;
@@ -832,17 +836,26 @@ impl SweepRows<'_> {
                     }
                     let w = f * self.cos_bb / len;
                     let idx: [usize; N] = std::array::from_fn(|s| views[s].index(j, k));
-                    let regime: [Regime; N] =
-                        std::array::from_fn(|s| views[s].regime(idx[s], w, st));
-                    // W^-0.13 of the film (Eq. 15) only if a gear's node is in the mixed
-                    // regime: evaluated once per crossing, not speculatively per gear
-                    let w_film = if regime.contains(&Regime::Mixed) {
-                        film_load_factor(w)
+                    let cw: [f64; N] = std::array::from_fn(|s| views[s].c_w[idx[s]]);
+                    if cw.iter().all(|&c| w > c * st.w_boundary) {
+                        // the common case: boundary lubrication (λ < ½) at every gear's node
+                        for (s, view) in views.iter_mut().enumerate() {
+                            reached |= view.pass(idx[s], w, st.k0, st);
+                        }
                     } else {
-                        f64::NAN
-                    };
-                    for (s, view) in views.iter_mut().enumerate() {
-                        reached |= view.pass(idx[s], w, w_film, regime[s], st);
+                        let regime: [Regime; N] =
+                            std::array::from_fn(|s| regime(w, cw[s], st));
+                        // W^-0.13 of the film (Eq. 15) only if a gear's node is in the mixed
+                        // regime: evaluated once per crossing, not speculatively per gear
+                        let w_film = if regime.contains(&Regime::Mixed) {
+                            film_load_factor(w)
+                        } else {
+                            f64::NAN
+                        };
+                        for (s, view) in views.iter_mut().enumerate() {
+                            let c = view.wear_coefficient(idx[s], w_film, regime[s], st);
+                            reached |= view.pass(idx[s], w, c, st);
+                        }
                     }
                     crossings += N as u64;
                 }
