@@ -1015,7 +1015,13 @@ impl Simulation {
     fn stress_at_phase(&self, ph: f64) -> f64 {
         let force = self.state.force;
         let m = self.tables.pairs * self.tables.slices;
-        let (mut l, mut b) = (vec![0.0; m], vec![0.0; m]);
+        // the loads are evaluated here unless the step's are at hand
+        let fresh = force >= 0.0 && self.coupling != Coupling::Rig && self.loads_valid;
+        let (mut l, mut b) = if fresh {
+            (Vec::new(), Vec::new())
+        } else {
+            (vec![0.0; m], vec![0.0; m])
+        };
         if force < 0.0 {
             let Some(c) = &self.coast else { return 0.0 };
             let pc = self.coast_phase(ph);
@@ -1032,7 +1038,6 @@ impl Simulation {
             )
         } else {
             // coupled, wear on: the step's point loads at (phase, force) are already at hand
-            let fresh = self.coupling != Coupling::Rig && self.loads_valid;
             let (l, b) = if fresh {
                 (&self.loads[..], &self.lengths[..])
             } else {

@@ -65,7 +65,17 @@ impl FlankGrid {
 
     /// Largest live wear depth.
     pub fn wear_max(&self) -> f64 {
-        self.wear.iter().cloned().fold(0.0, f64::max)
+        // four running maxima instead of one chain through every node (an output read at every
+        // communication step); max is exact and NaN-ignoring, so the order does not matter
+        let chunks = self.wear.chunks_exact(4);
+        let rest = chunks.remainder();
+        let mut m = [0.0f64; 4];
+        for c in chunks {
+            for (mi, &x) in m.iter_mut().zip(c) {
+                *mi = mi.max(x);
+            }
+        }
+        rest.iter().fold(m[0].max(m[1]).max(m[2].max(m[3])), |a, &x| a.max(x))
     }
 }
 

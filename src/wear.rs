@@ -180,24 +180,36 @@ pub fn passage_with_coefficient(c: &NodeConstants, w: f64, coefficient: f64) -> 
     }
 }
 
-/// Node index range j ∈ [lo, hi] of a grid of n nodes reached by a point moving from u_old to
-/// u_new (node coordinates u = (g − g_lo)/dg) in either direction: (u_old, u_new] forward,
-/// [u_new, u_old) backward (empty: lo > hi).
-#[inline]
-fn reached_nodes(n: usize, u_old: f64, u_new: f64) -> (i64, i64) {
-    // most points reach no node in a step: the first candidate decides before the second floor
-    let (lo, hi) = if u_new >= u_old {
-        let lo = fast_floor(u_old) + 1;
-        if !(lo as f64 <= u_new) {
-            return (1, 0);
-        }
-        (lo, fast_floor(u_new))
+/// First candidate node of a point leaving u_old (node coordinates u = (g − g_lo)/dg): the
+/// smallest integer > u_old moving forward, the largest < u_old moving backward.
+#[inline(always)]
+fn first_candidate<const FORWARD: bool>(u_old: f64) -> i64 {
+    if FORWARD {
+        fast_floor(u_old) + 1
     } else {
-        let hi = -fast_floor(-u_old) - 1;
-        if !(hi as f64 >= u_new) {
-            return (1, 0);
-        }
-        (-fast_floor(-u_new), hi)
+        -fast_floor(-u_old) - 1
+    }
+}
+
+/// True if the point moving to u_new reaches its first candidate node `first`.
+#[inline(always)]
+fn reaches<const FORWARD: bool>(first: i64, u_new: f64) -> bool {
+    if FORWARD {
+        first as f64 <= u_new
+    } else {
+        first as f64 >= u_new
+    }
+}
+
+/// Node index range j ∈ [lo, hi] of a grid of n nodes reached by a point moving from u_old to
+/// u_new, whose first candidate `first` it reaches: u_old < j ≤ u_new forward, u_new ≤ j < u_old
+/// backward (empty: lo > hi).
+#[inline(always)]
+fn reached_range<const FORWARD: bool>(first: i64, u_new: f64, n: usize) -> (i64, i64) {
+    let (lo, hi) = if FORWARD {
+        (first, fast_floor(u_new))
+    } else {
+        (-fast_floor(-u_new), first)
     };
     (lo.max(0), hi.min(n as i64 - 1))
 }
@@ -792,10 +804,28 @@ impl SweepRows<'_> {
     /// positions of `views[0]` (grid g_lo, dg of that gear). Returns (threshold reached,
     /// crossings).
     #[inline(always)]
-    fn sweep<const N: usize>(&self, mut views: [NodeView<'_>; N], st: &SweepStep) -> (bool, u64) {
+    fn sweep<const N: usize>(&self, views: [NodeView<'_>; N], st: &SweepStep) -> (bool, u64) {
+        // node coordinate u = (g − g_lo)/dg of slot p: u_old = u0 + p·su, u_new = u_old + du;
+        // all points move the same way (u_new ≥ u_old ⟺ du ≥ 0, and where rounding makes
+        // u_new = u_old both directions reach no node)
+        let du = self.dphi * self.pitch * views[0].inv_dg;
+        if du >= 0.0 {
+            self.sweep_dir::<N, true>(views, st)
+        } else {
+            self.sweep_dir::<N, false>(views, st)
+        }
+    }
+
+    /// [`SweepRows::sweep`] in one direction (FORWARD: nodes u_old < j ≤ u_new, else
+    /// u_new ≤ j < u_old; see [`reached_range`]).
+    #[inline(always)]
+    fn sweep_dir<const N: usize, const FORWARD: bool>(
+        &self,
+        mut views: [NodeView<'_>; N],
+        st: &SweepStep,
+    ) -> (bool, u64) {
         let nf = self.g0.len();
         let (g_lo, inv, n_prof) = (views[0].g_lo, views[0].inv_dg, views[0].n_profile);
-        // node coordinate u = (g − g_lo)/dg of slot p: u_old = u0 + p·su, u_new = u_old + du
         let su = self.pitch * inv;
         let du = self.dphi * su;
         let inv_du = 1.0 / du;
@@ -804,63 +834,147 @@ impl SweepRows<'_> {
         let [lengths_old, lengths_new] = self.lengths;
         let mut reached = false;
         let mut crossings = 0u64;
+        // hits of one chunk (written before they are read)
+        let mut hit_k = [0usize; SWEEP_CHUNK];
+        let mut hit_u = [0.0f64; SWEEP_CHUNK];
+        let mut hit_first = [0i64; SWEEP_CHUNK];
         // each (slot, slice) reaches its own nodes (|Δ| < 1 pitch): the order of the loops
-        // does not change any sum; reached_nodes alone decides which nodes are crossed
+        // does not change any sum; the node ranges alone decide which nodes are crossed
         for p_old in self.p_first..=self.p_last {
             let p_new = p_old + self.shift;
             let (lo_old, lo_new) = (row(loads_old, p_old), row(loads_new, p_new));
             let (le_old, le_new) = (row(lengths_old, p_old), row(lengths_new, p_new));
-            let rows = lo_old
-                .iter()
-                .zip(lo_new)
-                .zip(le_old.iter().zip(le_new))
-                .zip(self.g0);
-            for (k, (((&l0, &l1), (&b0, &b1)), &g0k)) in rows.enumerate() {
-                if !(l0 > 0.0 || l1 > 0.0) {
-                    continue;
-                }
-                let u0 = (g0k + self.g_shift - g_lo) * inv;
-                let u_old = u0 + p_old as f64 * su;
-                let (lo, hi) = reached_nodes(n_prof, u_old, u_old + du);
-                if lo > hi {
-                    continue;
-                }
-                for j in lo..hi + 1 {
-                    let j = j as usize;
-                    // load and length interpolated at the crossing: fraction (u_j − u_old)/du
-                    let frac = (j as f64 - u_old) * inv_du;
-                    let f = l0 + (l1 - l0) * frac;
-                    let len = b0 + (b1 - b0) * frac;
-                    if !(f > 0.0 && len > 0.0) {
+            let u_slot = p_old as f64 * su;
+            for c0 in (0..nf).step_by(SWEEP_CHUNK) {
+                let c1 = (c0 + SWEEP_CHUNK).min(nf);
+                // pass 1: the loaded points that reach their first candidate node, collected
+                // without a branch on that outcome (about half of them, in no order a branch
+                // predictor learns)
+                let mut n_hits = 0;
+                for k in c0..c1 {
+                    if !(lo_old[k] > 0.0 || lo_new[k] > 0.0) {
                         continue;
                     }
-                    let w = f * self.cos_bb / len;
-                    let idx: [usize; N] = std::array::from_fn(|s| views[s].index(j, k));
-                    let cw: [f64; N] = std::array::from_fn(|s| views[s].c_w[idx[s]]);
-                    if cw.iter().all(|&c| w > c * st.w_boundary) {
-                        // the common case: boundary lubrication (λ < ½) at every gear's node
-                        for (s, view) in views.iter_mut().enumerate() {
-                            reached |= view.pass(idx[s], w, st.k0, st);
+                    let u_old = (self.g0[k] + self.g_shift - g_lo) * inv + u_slot;
+                    let u_new = u_old + du;
+                    let first = first_candidate::<FORWARD>(u_old);
+                    let slot = n_hits & (SWEEP_CHUNK - 1);
+                    hit_k[slot] = k;
+                    hit_u[slot] = u_old;
+                    hit_first[slot] = first;
+                    n_hits += reaches::<FORWARD>(first, u_new) as usize;
+                }
+                // pass 2: their passages
+                for h in 0..n_hits {
+                    let (k, u_old, first) = (hit_k[h], hit_u[h], hit_first[h]);
+                    let (lo, hi) = reached_range::<FORWARD>(first, u_old + du, n_prof);
+                    let (l0, l1, b0, b1) = (lo_old[k], lo_new[k], le_old[k], le_new[k]);
+                    for j in lo..hi + 1 {
+                        let j = j as usize;
+                        // load and length interpolated at the crossing: fraction (u_j − u_old)/du
+                        let frac = (j as f64 - u_old) * inv_du;
+                        let f = l0 + (l1 - l0) * frac;
+                        let len = b0 + (b1 - b0) * frac;
+                        if !(f > 0.0 && len > 0.0) {
+                            continue;
                         }
-                    } else {
-                        let regime: [Regime; N] =
-                            std::array::from_fn(|s| regime(w, cw[s], st));
-                        // W^-0.13 of the film (Eq. 15) only if a gear's node is in the mixed
-                        // regime: evaluated once per crossing, not speculatively per gear
-                        let w_film = if regime.contains(&Regime::Mixed) {
-                            film_load_factor(w)
-                        } else {
-                            f64::NAN
-                        };
-                        for (s, view) in views.iter_mut().enumerate() {
-                            let c = view.wear_coefficient(idx[s], w_film, regime[s], st);
-                            reached |= view.pass(idx[s], w, c, st);
-                        }
+                        let w = f * self.cos_bb / len;
+                        reached |= cross_node(&mut views, j, k, w, st);
+                        crossings += N as u64;
                     }
-                    crossings += N as u64;
                 }
             }
         }
         (reached, crossings)
+    }
+}
+
+/// One crossing of node j of slice k at line load w on the N gears of `views` (Eqs. 8–16).
+/// Returns true if the live wear reached the threshold.
+#[inline(always)]
+fn cross_node<const N: usize>(
+    views: &mut [NodeView<'_>; N],
+    j: usize,
+    k: usize,
+    w: f64,
+    st: &SweepStep,
+) -> bool {
+    let mut reached = false;
+    let idx: [usize; N] = std::array::from_fn(|s| views[s].index(j, k));
+    let cw: [f64; N] = std::array::from_fn(|s| views[s].c_w[idx[s]]);
+    if cw.iter().all(|&c| w > c * st.w_boundary) {
+        // the common case: boundary lubrication (λ < ½) at every gear's node
+        for (s, view) in views.iter_mut().enumerate() {
+            reached |= view.pass(idx[s], w, st.k0, st);
+        }
+    } else {
+        let regime: [Regime; N] = std::array::from_fn(|s| regime(w, cw[s], st));
+        // W^-0.13 of the film (Eq. 15) only if a gear's node is in the mixed regime: evaluated
+        // once per crossing, not speculatively per gear
+        let w_film = if regime.contains(&Regime::Mixed) {
+            film_load_factor(w)
+        } else {
+            f64::NAN
+        };
+        for (s, view) in views.iter_mut().enumerate() {
+            let c = view.wear_coefficient(idx[s], w_film, regime[s], st);
+            reached |= view.pass(idx[s], w, c, st);
+        }
+    }
+    reached
+}
+
+/// Slices per pass of [`SweepRows::sweep_dir`] (hit buffers on the stack; a power of two).
+const SWEEP_CHUNK: usize = 64;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The two-pass node ranges of the sweep against the definition (every integer node j of the
+    /// grid with u_old < j ≤ u_new forward, u_new ≤ j < u_old backward), including points on
+    /// nodes, off the grid and steps longer than a node spacing.
+    #[test]
+    fn sweep_node_ranges_are_the_reached_nodes() {
+        let n = 7usize;
+        let mut us: Vec<f64> = vec![-3.0, -1.0, -0.5, 0.0, 1e-300, 0.5, 1.0, 2.0, 6.0, 6.5, 9.0];
+        let mut x = 0.3183;
+        for _ in 0..300 {
+            us.push(x * 12.0 - 3.0);
+            x = (x * 3.7 + 0.11) % 1.0;
+        }
+        for &u_old in &us {
+            for du in [0.0, 1e-17, 0.25, 0.5, 1.0, 1.75, 3.0, -1e-17, -0.25, -1.0, -2.5] {
+                let u_new = u_old + du;
+                let want: Vec<i64> = (0..n as i64)
+                    .filter(|&j| {
+                        let j = j as f64;
+                        if du >= 0.0 {
+                            u_old < j && j <= u_new
+                        } else {
+                            u_new <= j && j < u_old
+                        }
+                    })
+                    .collect();
+                let got: Vec<i64> = if du >= 0.0 {
+                    let first = first_candidate::<true>(u_old);
+                    if reaches::<true>(first, u_new) {
+                        let (lo, hi) = reached_range::<true>(first, u_new, n);
+                        (lo..=hi).collect()
+                    } else {
+                        vec![]
+                    }
+                } else {
+                    let first = first_candidate::<false>(u_old);
+                    if reaches::<false>(first, u_new) {
+                        let (lo, hi) = reached_range::<false>(first, u_new, n);
+                        (lo..=hi).collect()
+                    } else {
+                        vec![]
+                    }
+                };
+                assert_eq!(got, want, "u_old {u_old}, du {du}");
+            }
+        }
     }
 }
