@@ -23,7 +23,7 @@ use crate::drivetrain::{self, Coupling, Flanges, Shafts};
 use crate::dynamics::{self, CoastMesh, Newmark, State, StepInput, Structure};
 use crate::excitation::{MeshTables, phase_fraction};
 use crate::geometry::PairGeometry;
-use crate::params::{ParamError, Params, Variability};
+use crate::params::{ParamError, ParamSpec, Params, Variability};
 use crate::surface::{Gear, Surfaces};
 use crate::wear::WearModel;
 use serde::{Deserialize, Serialize};
@@ -459,6 +459,12 @@ impl Simulation {
     pub fn set_flange(&mut self, name: &str, v: f64) -> Result<(), ParamError> {
         let spec = crate::params::find_param(name)
             .ok_or_else(|| ParamError::new(name, v, "unknown parameter"))?;
+        self.set_flange_param(spec, v)
+    }
+    /// [`Simulation::set_flange`] with the parameter's table entry at hand (the FMI layer's path:
+    /// no look-up by name at every communication step).
+    pub fn set_flange_param(&mut self, spec: &'static ParamSpec, v: f64) -> Result<(), ParamError> {
+        let name = spec.name;
         spec.check(v)?;
         let t = self.time;
         let f = &mut self.flanges;

@@ -66,16 +66,19 @@ impl FlankGrid {
     /// Largest live wear depth.
     pub fn wear_max(&self) -> f64 {
         // four running maxima instead of one chain through every node (an output read at every
-        // communication step); max is exact and NaN-ignoring, so the order does not matter
+        // communication step); `x > m` keeps m for NaN like f64::max, and max is exact, so the
+        // order does not matter (wear is never −0)
+        let larger = |m: f64, x: f64| if x > m { x } else { m };
         let chunks = self.wear.chunks_exact(4);
         let rest = chunks.remainder();
         let mut m = [0.0f64; 4];
         for c in chunks {
             for (mi, &x) in m.iter_mut().zip(c) {
-                *mi = mi.max(x);
+                *mi = larger(*mi, x);
             }
         }
-        rest.iter().fold(m[0].max(m[1]).max(m[2].max(m[3])), |a, &x| a.max(x))
+        let m4 = larger(larger(m[0], m[1]), larger(m[2], m[3]));
+        rest.iter().fold(m4, |a, &x| larger(a, x))
     }
 }
 

@@ -653,7 +653,7 @@ impl Instance {
                     let r = match spec.name {
                         "input_speed" => sim.set_input_speed(x),
                         "input_torque" => sim.set_input_torque(x),
-                        n if n.starts_with("flange_") => sim.set_flange(n, x),
+                        n if n.starts_with("flange_") => sim.set_flange_param(spec, x),
                         n => sim.set_tunable(n, x),
                     };
                     r.map_err(|e| e.to_string())?;
