@@ -467,7 +467,11 @@ mod tests {
         for _ in 0..2000 {
             xs.push(x);
             xs.push(-x);
-            x = if x > 1e17 { x * 1e-17 + 0.3 } else { x * 1.37 + 0.01 };
+            x = if x > 1e17 {
+                x * 1e-17 + 0.3
+            } else {
+                x * 1.37 + 0.01
+            };
         }
         for x in xs {
             let (a, b) = (phase_fraction(x), x.rem_euclid(1.0));

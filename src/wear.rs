@@ -843,6 +843,11 @@ impl SweepRows<'_> {
         for p_old in self.p_first..=self.p_last {
             let p_new = p_old + self.shift;
             let (lo_old, lo_new) = (row(loads_old, p_old), row(loads_new, p_new));
+            // a slot without load at both ends (all entries +0.0: no bit set) reaches nothing
+            let bits = |r: &[f64]| r.iter().fold(0u64, |a, x| a | x.to_bits());
+            if bits(lo_old) | bits(lo_new) == 0 {
+                continue;
+            }
             let (le_old, le_new) = (row(lengths_old, p_old), row(lengths_new, p_new));
             let u_slot = p_old as f64 * su;
             for c0 in (0..nf).step_by(SWEEP_CHUNK) {
@@ -944,7 +949,9 @@ mod tests {
             x = (x * 3.7 + 0.11) % 1.0;
         }
         for &u_old in &us {
-            for du in [0.0, 1e-17, 0.25, 0.5, 1.0, 1.75, 3.0, -1e-17, -0.25, -1.0, -2.5] {
+            for du in [
+                0.0, 1e-17, 0.25, 0.5, 1.0, 1.75, 3.0, -1e-17, -0.25, -1.0, -2.5,
+            ] {
                 let u_new = u_old + du;
                 let want: Vec<i64> = (0..n as i64)
                     .filter(|&j| {
