@@ -69,6 +69,10 @@ pub struct MeshTables {
 /// takes the sign of x as fmod's does. Identical for every x, including ±0, NaN and ±∞.
 #[inline]
 pub fn phase_fraction(x: f64) -> f64 {
+    if (0.0..1.0).contains(&x) {
+        // already a fraction (also −0.0, which rem_euclid keeps too)
+        return x;
+    }
     let r = x - x.floor();
     if r == 0.0 { 0.0f64.copysign(x) } else { r }
 }
