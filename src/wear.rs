@@ -936,6 +936,16 @@ const SWEEP_CHUNK: usize = 64;
 mod tests {
     use super::*;
 
+    /// The nodes the two passes of the sweep visit for one point.
+    fn sweep_nodes<const FORWARD: bool>(u_old: f64, u_new: f64, n: usize) -> Vec<i64> {
+        let first = first_candidate::<FORWARD>(u_old);
+        if !reaches::<FORWARD>(first, u_new) {
+            return vec![];
+        }
+        let (lo, hi) = reached_range::<FORWARD>(first, u_new, n);
+        (lo..=hi).collect()
+    }
+
     /// The two-pass node ranges of the sweep against the definition (every integer node j of the
     /// grid with u_old < j ≤ u_new forward, u_new ≤ j < u_old backward), including points on
     /// nodes, off the grid and steps longer than a node spacing.
@@ -963,22 +973,10 @@ mod tests {
                         }
                     })
                     .collect();
-                let got: Vec<i64> = if du >= 0.0 {
-                    let first = first_candidate::<true>(u_old);
-                    if reaches::<true>(first, u_new) {
-                        let (lo, hi) = reached_range::<true>(first, u_new, n);
-                        (lo..=hi).collect()
-                    } else {
-                        vec![]
-                    }
+                let got = if du >= 0.0 {
+                    sweep_nodes::<true>(u_old, u_new, n)
                 } else {
-                    let first = first_candidate::<false>(u_old);
-                    if reaches::<false>(first, u_new) {
-                        let (lo, hi) = reached_range::<false>(first, u_new, n);
-                        (lo..=hi).collect()
-                    } else {
-                        vec![]
-                    }
+                    sweep_nodes::<false>(u_old, u_new, n)
                 };
                 assert_eq!(got, want, "u_old {u_old}, du {du}");
             }
