@@ -1022,7 +1022,7 @@ impl Simulation {
         let force = self.state.force;
         let m = self.tables.pairs * self.tables.slices;
         // the loads are evaluated here unless the step's are at hand
-        let fresh = force >= 0.0 && self.coupling != Coupling::Rig && self.loads_valid;
+        let fresh = !(force < 0.0) && self.coupling != Coupling::Rig && self.loads_valid;
         let (mut l, mut b) = if fresh {
             (Vec::new(), Vec::new())
         } else {
