@@ -159,13 +159,6 @@ pub fn passage(c: &NodeConstants, w: f64, omega07: f64, k0: f64) -> Passage {
     passage_with_coefficient(c, w, tri::priest_taylor(lambda, k0))
 }
 
-/// [`passage`] with w^-0.13 (`w_film`) already evaluated (same arithmetic, same result).
-#[inline]
-pub fn passage_with_film(c: &NodeConstants, w: f64, omega07: f64, w_film: f64, k0: f64) -> Passage {
-    let lambda = c.c_f * omega07 * w_film;
-    passage_with_coefficient(c, w, tri::priest_taylor(lambda, k0))
-}
-
 /// One passage with a known wear coefficient k.
 #[inline]
 pub fn passage_with_coefficient(c: &NodeConstants, w: f64, coefficient: f64) -> Passage {
