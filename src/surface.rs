@@ -65,7 +65,20 @@ impl FlankGrid {
 
     /// Largest live wear depth.
     pub fn wear_max(&self) -> f64 {
-        self.wear.iter().cloned().fold(0.0, f64::max)
+        // four running maxima instead of one chain through every node (an output read at every
+        // communication step); `x > m` keeps m for NaN like f64::max, and max is exact, so the
+        // order does not matter (wear is never −0)
+        let larger = |m: f64, x: f64| if x > m { x } else { m };
+        let chunks = self.wear.chunks_exact(4);
+        let rest = chunks.remainder();
+        let mut m = [0.0f64; 4];
+        for c in chunks {
+            for (mi, &x) in m.iter_mut().zip(c) {
+                *mi = larger(*mi, x);
+            }
+        }
+        let m4 = larger(larger(m[0], m[1]), larger(m[2], m[3]));
+        rest.iter().fold(m4, |a, &x| larger(a, x))
     }
 }
 
