@@ -188,6 +188,23 @@ def fit(fe):
     return s.x
 
 
+def minimax(fes, x0):
+    """Refine a joint fit: minimise the largest tolerance-normalised error (diagonal / 0.10, decay
+    / 0.15, uniform-load profile / 0.12) over the gears (Nelder-Mead from the least-squares
+    solution): one set of constants for gears of one geometry meets the tolerances on all of them
+    when least squares leaves one gear just outside."""
+    from scipy.optimize import minimize
+
+    def worst(p):
+        v = []
+        for f in fes:
+            _, dsh, dec, _ = errors(f, f.slice_model(f.coupling(*p))[1])
+            v += [dsh.max() / 0.10, dec.max() / 0.15, errors.uniform.max() / 0.12]
+        return max(v)
+
+    return minimize(worst, x0, method="Nelder-Mead", options={"maxfev": 250, "xatol": 1e-3, "fatol": 1e-4}).x
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--no-fit", action="store_true")
@@ -209,8 +226,11 @@ def main():
         # for the end compliance) from the yuan2025 pinion and wheel fitted together (one
         # geometry class: same module, depth and helix angle)
         x0 = pars[("flodin-spur", "pinion")]
-        x1 = fit([fe for fe in fes if fe.preset == "yuan2025"])
-        print("yuan2025 pinion + wheel jointly: " + ", ".join(f"{v:.4f}" for v in x1))
+        yuan = [fe for fe in fes if fe.preset == "yuan2025"]
+        x1 = fit(yuan)
+        print("yuan2025 pinion + wheel jointly (least squares): " + ", ".join(f"{v:.4f}" for v in x1))
+        x1 = minimax(yuan, x1)
+        print("yuan2025 pinion + wheel, minimax of the tolerance-normalised errors: " + ", ".join(f"{v:.4f}" for v in x1))
         t = np.tan(abs(fes[1].info["helix_angle"]))
         tb = np.tan(abs(fes[1].info["base_helix_angle"]))
         print("\nRust constants (src/compliance.rs):")

@@ -267,16 +267,17 @@ pub fn whole_depth(p: &Params) -> f64 {
 ///   factor exp(Q) at the end (Q independent of β), decaying over the corner's mean axial
 ///   overhang ½·h·t_b (so the term vanishes with β).
 ///
-/// Fitted on the FZG C pinion (β = 0: S0, B0) and the yuan2025 pinion and wheel together
-/// (β = 15°: S1, B1, Q); the FZG helical pinion (flodin-helical, β = 5°, not fitted) validates the
+/// Fitted on the FZG C pinion (β = 0: S0, B0, least squares) and the yuan2025 pinion and wheel
+/// together (β = 15°: S1, B1, Q; least squares refined to the minimax of the tolerance-normalised
+/// errors); the FZG helical pinion (flodin-helical, β = 5°, not fitted) validates the
 /// interpolation in β. One tooth-height ratio (h = 2.25 m_n) only: outside β ∈ [0°, 15°] the fit
 /// is an extrapolation.
 pub const FE_SHEAR_LENGTH_S0: f64 = 0.5508;
-pub const FE_SHEAR_LENGTH_S1: f64 = 0.3488;
+pub const FE_SHEAR_LENGTH_S1: f64 = 0.3519;
 pub const FE_BENDING_B0: f64 = 0.7397;
-pub const FE_BENDING_B1: f64 = -0.8346;
-pub const FE_END_LOG_COMPLIANCE_ACUTE: f64 = 1.9686;
-pub const FE_END_LOG_COMPLIANCE_OBTUSE: f64 = -0.7733;
+pub const FE_BENDING_B1: f64 = -0.8953;
+pub const FE_END_LOG_COMPLIANCE_ACUTE: f64 = 2.0701;
+pub const FE_END_LOG_COMPLIANCE_OBTUSE: f64 = -0.7467;
 
 /// Coupling of neighbouring slices of one tooth along the face, a plate strip on the tooth's
 /// elastic foundation: K = diag(k_i) + shear + bending, λ = K⁻¹, with

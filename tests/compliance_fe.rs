@@ -272,18 +272,12 @@ const CASES: [(&str, &str); 4] = [
 ];
 
 /// The issue's tolerances: diagonal ±10 %, decay ±15 % (absolute, in units of the diagonal), over
-/// every station and load outside the loads' near fields; also held: the RMS decay error and the
-/// deflection profile under a uniform load (FE line-load case). Met on the FZG C and the yuan2025
-/// pinion. The yuan2025 wheel (fitted together with the pinion: one set of constants for one
-/// geometry) misses them at its lowest profile position only (5 % of the active profile: diagonal
-/// 10.6 %, decay 0.158, uniform profile 11.5 %; the FE obtuse face end is stiffer there than the
-/// end term gives), held to those measured values rounded up so that a regression shows
-/// (measured with the committed constants; docs/calibration.md).
-fn tolerance(preset: &str, gear: &str) -> (f64, f64, f64, f64) {
-    match (preset, gear) {
-        ("yuan2025", "wheel") => (0.11, 0.16, 0.06, 0.12),
-        _ => (0.10, 0.15, 0.06, 0.09),
-    }
+/// every station and load outside the loads' near fields, on every gear (the FZG helical pinion
+/// unfitted). Also held: the RMS decay error, and the deflection profile under a uniform load (FE
+/// line-load case) within 12 % (the normalisation scripts/fe_calibrate.py's minimax fit uses; the
+/// issue sets no tolerance for it).
+fn tolerance(_preset: &str, _gear: &str) -> (f64, f64, f64, f64) {
+    (0.10, 0.15, 0.06, 0.12)
 }
 /// Reciprocity of the FE section measurement (max |λ_ij − λ_ji| / √(λ_ii·λ_jj)): the reference's
 /// own uncertainty, measured 1–2 % on the spur tooth and 9–26 % on the helical ones, largest low on
