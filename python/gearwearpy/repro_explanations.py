@@ -58,8 +58,8 @@ EXPLANATIONS = {
         "abrupt change, as the paper says."
     ),
     "5.17": (
-        "The tip relief lowers the driving-gear stress at the root band by 15 % (760 vs 893 MPa) but not at the tip band (660 vs "
-        "648 MPa, +2 %; criterion 0.9x for both). The relief (20 µm over 13 mm) is smaller than the static mesh deflection at "
+        "The tip relief lowers the driving-gear stress at the root band by 15 % (758 vs 892 MPa) but not at the tip band (657 vs "
+        "646 MPa, +2 %; criterion 0.9x for both). The relief (20 µm over 13 mm) is smaller than the static mesh deflection at "
         "3200 N m (static TE mean ≈ 24 µm, `gearwear ltca`), so the relieved zone still comes into contact under load and carries "
         "a reduced but substantial load; the tip band also picks up load redistributed from the shortened contact."
     ),
@@ -81,27 +81,27 @@ EXPLANATIONS = {
     ),
     "5.30": (
         "The 2nd and 3rd harmonics increase as stated; the 1st harmonic of the unmodified pair does not first rise: it stays flat "
-        "from 0 to 1 M (0.451 → 0.451 µm, −0.02 %) and then falls (−30 % at 15 M). Before issues 9 and 10 this row agreed only by a "
+        "from 0 to 1 M (0.447 → 0.447 µm) and then falls (−29 % at 15 M). Before issues 9 and 10 this row agreed only by a "
         "+0.3 % rise from 0 to 1 M (it was listed as a borderline agreement). The rounded tip edges (issue 9) already relieve the "
         "entry and exit of each pair, and the FE-calibrated slice coupling (issue 10) holds the entering and leaving face-end "
         "slices, so the first µm of root and tip wear acts as additional profile relief from the first snapshot on: 'up, then "
         "down' became 'flat, then down'."
     ),
     "5.31": (
-        "The 2nd and 3rd harmonic resonances increase as stated; the primary resonance peak does not first rise: 2.11 → 2.10 µm "
-        "at 1 M, then −31 % at 15 M. It follows the 1st STE harmonic (row 5.30), and the same reason applies: before issues 9 and "
+        "The 2nd and 3rd harmonic resonances increase as stated; the primary resonance peak does not first rise: 2.09 → 2.08 µm "
+        "at 1 M, then −30 % at 15 M. It follows the 1st STE harmonic (row 5.30), and the same reason applies: before issues 9 and "
         "10 it agreed by a +0.06 % rise only (a borderline agreement); with rounded tip edges and the calibrated coupling the "
         "early wear relieves the profile from the first snapshot on."
     ),    "5.32": (
-        "With tip relief the STE fluctuation falls by 43 % between 0 and 15 M cycles (the 1st harmonic drops to 29 %, "
+        "With tip relief the STE fluctuation falls by 42 % between 0 and 15 M cycles (the 1st harmonic drops to 30 %, "
         "row 5.33), not 'little'. The 20 µm relief is short of the optimum for 3200 N m (deflection ≈ 24 µm); the wear at root and "
         "tip adds relief and brings the STE closer to the optimum. The paper's 'small change' implies less wear or a relief already "
         "near its optimum; both depend on inputs it leaves open (k₀, and the dynamic/static load)."
     ),
     "5.34": (
-        "The primary resonance falls strongly (agrees), but the second-harmonic resonance peak grows by 5 % only (0.814 → 0.852 µm, "
+        "The primary resonance falls strongly (agrees), but the second-harmonic resonance peak grows by 6 % only (0.809 → 0.854 µm, "
         "with a dip from 7 to 15 M) instead of 'significantly', and the criterion asks for a monotonic rise. The 2nd and 3rd STE "
-        "harmonics grow by 23 % and 61 % (row 5.33). In this linear-excitation model the harmonic resonances follow the STE "
+        "harmonics grow by 24 % and 63 % (row 5.33). In this linear-excitation model the harmonic resonances follow the STE "
         "harmonics of their order; the peak's few per cent are not the 'significant' increase the paper reports."
     ),
     "5.36": (
@@ -114,25 +114,25 @@ EXPLANATIONS = {
         "by 7 % at 1 M, following the 1st STE harmonic (row 5.36); the strict monotonic criterion marks it as disagreeing."
     ),
     "5.38": (
-        "With bias the STE fluctuation decreases monotonically up to 15 M (−47 %), and so does the low-speed RMS DTE (−41 %): "
+        "With bias the STE fluctuation decreases monotonically up to 15 M (−48 %), and so does the low-speed RMS DTE (−42 %): "
         "neither reaches the minimum the paper sees within 15 M. The bias (35 µm at the corners) plus the root/tip wear act "
         "together as additional relief; the STE minimum lies beyond 15 M in this model, a matter of the absolute wear depth (k₀, "
         "which the paper takes from Janakiraman et al. (2014) without stating its value; preset 5.4e-18 m²/N)."
     ),
     "5.39": (
-        "The 1st harmonic decreases monotonically (no minimum within 15 M, see 5.38); the 2nd harmonic first decreases (0.066 → "
-        "0.019 µm at 7 M) and then grows ×3.8 to 0.072 µm at 15 M, so 'gradually increases' holds from 7 M on but not from 0 M; "
+        "The 1st harmonic decreases monotonically (no minimum within 15 M, see 5.38); the 2nd harmonic first decreases (0.067 → "
+        "0.018 µm at 7 M) and then grows ×4.0 to 0.071 µm at 15 M, so 'gradually increases' holds from 7 M on but not from 0 M; "
         "the 3rd harmonic grows from 1 M on."
     ),
     "5.40": (
         "The primary resonance near our 3575 r/min decreases monotonically, following the 1st STE harmonic (row 5.39), and so "
         "does the 2nd-harmonic resonance near 2075 r/min (−44 %) instead of growing. It follows the 2nd STE harmonic's dip "
-        "(row 5.39: 0.066 → 0.019 µm at 7 M) and does not recover by 15 M although the harmonic does; the bias pair's 2nd STE "
+        "(row 5.39: 0.067 → 0.018 µm at 7 M) and does not recover by 15 M although the harmonic does; the bias pair's 2nd STE "
         "harmonic is a tenth of its 1st, so the 2nd-harmonic peak also carries the falling primary's tail."
     ),
     "6.2": (
         "Signs per variant: the lead crown agrees fully (both peaks rise, far more than for the unmodified pair); tip relief agrees "
-        "on both, the 2nd harmonic barely (+4.6 %); for the unmodified pair the 2nd harmonic rises as stated but the primary falls; "
+        "on both, the 2nd harmonic barely (+5.5 %); for the unmodified pair the 2nd harmonic rises as stated but the primary falls; "
         "for bias both fall. In this model the wear at root and tip acts as progressive profile relief and reduces the 1st STE "
         "harmonic for all flanks that start with edge contact at the root/tip (unmodified, tip relief, bias); the details per "
         "variant are in 5.29–5.40. For the unmodified pair the paper's own Sect. 5.2.2 says the main resonance 'first increases "
