@@ -573,6 +573,19 @@ mod tests {
     }
 
     #[test]
+    fn flank_survives_the_serialized_state() {
+        // the FMU state is serde_json of the simulation, coast flank parameters included
+        let p = crate::drivetrain::coast_params(&Params::preset("yuan2025").unwrap());
+        assert_eq!(p.flank, Flank::Coast);
+        let q: Params = serde_json::from_str(&serde_json::to_string(&p).unwrap()).unwrap();
+        assert_eq!(q.flank, Flank::Coast);
+        assert_eq!(
+            slice_coupling(&q, Gear::Pinion),
+            slice_coupling(&p, Gear::Pinion)
+        );
+    }
+
+    #[test]
     fn acute_corner_follows_hand_gear_and_flank() {
         let mut p = Params::preset("yuan2025").unwrap();
         assert!(p.helix_angle > 0.0);

@@ -156,12 +156,13 @@ pub struct Params {
     pub drive: DriveParams,
     /// Which flanks these parameters describe (set by `drivetrain::coast_params`; not a table
     /// parameter): the acute and obtuse face-end corners of a helical flank swap between the two.
-    #[serde(skip)]
+    /// Serialized with the FMU state (a restored coast flank stays a coast flank).
+    #[serde(default)]
     pub flank: Flank,
 }
 
 /// Drive or coast flank of the teeth.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Flank {
     #[default]
     Drive,
