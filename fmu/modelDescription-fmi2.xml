@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearWear" guid="{1517951d-53d0-9ffe-d844-e89519948d07}" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearWear" guid="{fdc8a798-dd8e-71ab-4013-2008073a8419}" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HelicalGearWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -105,7 +105,7 @@
     <ScalarVariable name="support_damping_ratio" valueReference="15" description="support damping ratio per direction: c = 2 zeta sqrt(k m)" causality="parameter" variability="tunable" initial="exact">
       <Real min="0" max="0.5" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="slice_coupling_length" valueReference="16" description="decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated fit in the tooth whole depth and helix angle, with face-end corner modes, docs/calibration.md)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="slice_coupling_length" valueReference="16" description="decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated plate-strip coupling, shear + bending with the helical face-end compliance, fitted in the whole depth, tooth thickness and helix angle, docs/calibration.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" displayUnit="mm" min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="lubricant.pressure_viscosity" valueReference="17" description="pressure-viscosity coefficient alpha_0 (Eq. 15)" causality="parameter" variability="fixed" initial="exact">

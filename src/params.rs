@@ -547,7 +547,7 @@ const TOP_PARAMS: [ParamSpec; 28] = [
         1e-5,
         1.0,
         true,
-        "decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated fit in the tooth whole depth and helix angle, with face-end corner modes, docs/calibration.md)",
+        "decay length of the Pasternak coupling between slices (0 = automatic: FE-calibrated plate-strip coupling, shear + bending with the helical face-end compliance, fitted in the whole depth, tooth thickness and helix angle, docs/calibration.md)",
         |p| p.slice_coupling_length
     ),
     p!(
