@@ -423,3 +423,49 @@ fn fe_reference_converges_along_the_face() {
     // the study can fail: one layer per slice is not converged
     assert!(worst[3] > 0.05, "{worst:?}");
 }
+
+/// In-plane convergence of the FE reference (FZG C pinion, rim ±1 pitch, 2 layers per slice,
+/// `--refine 1.5`: 1.5× the elements across and along the profile; data
+/// tests/data/fe_convergence/): the uniform line load moves by < 0.5 %, and the slice-load
+/// diagonal and decay by < 2.5 % / 0.06 on the upper three profile positions (50–95 % of the
+/// active profile). Low on the flank (5 %, 27.5 %) the slice-load diagonal still moves by up to
+/// 10.5 % (6.3 %): the loaded slice's near field on the thin FZG C slices (0.07 h) is not resolved
+/// in plane; docs/calibration.md states it as the reference's uncertainty there.
+#[test]
+fn fe_reference_in_plane_refinement() {
+    let b = Params::preset("flodin-spur").unwrap().face_width;
+    let f = |name: &str| {
+        load_file(
+            &format!(
+                "{}/tests/data/fe_convergence/fe_flodin-spur_pinion_p1_{name}.csv",
+                env!("CARGO_MANIFEST_DIR")
+            ),
+            b,
+        )
+    };
+    let (c, r) = (f("z2"), f("z2_r15"));
+    let n = c.n;
+    let mut low: f64 = 0.0;
+    for a in 0..c.rolls.len() {
+        let (l1, l2) = (&c.lam[a], &r.lam[a]);
+        let (mut diag, mut decay): (f64, f64) = (0.0, 0.0);
+        for j in 0..n {
+            diag = diag.max((l2[j][j] / l1[j][j] - 1.0).abs());
+            for i in 0..n {
+                decay = decay.max((l2[i][j] / l2[j][j] - l1[i][j] / l1[j][j]).abs());
+            }
+        }
+        let line = (r.c_line[a] / c.c_line[a] - 1.0).abs();
+        println!(
+            "in-plane refinement 1.5x, profile position {a}: diagonal {diag:.4}, decay {decay:.4}, line load {line:.5}"
+        );
+        assert!(line < 0.005, "{a}: line {line}");
+        if a >= 2 {
+            assert!(diag < 0.025 && decay < 0.06, "{a}: {diag} {decay}");
+        } else {
+            low = low.max(diag);
+        }
+    }
+    // the documented state low on the flank (guard, so that a change shows)
+    assert!(low < 0.12, "{low}");
+}
