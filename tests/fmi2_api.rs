@@ -8,9 +8,9 @@ use gearwear::fmi::variables::VarTable;
 use gearwear::fmi::*;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr::{null, null_mut};
-use std::sync::Mutex;
 
-type Msgs = Mutex<Vec<(c_int, String, String)>>;
+mod common;
+use common::log::Msgs;
 
 /// Non-variadic logger passed as the variadic fmi2CallbackLogger (what fmpy and every ctypes-based
 /// importer do; on x86_64 the calling conventions agree for these arguments).
@@ -21,14 +21,7 @@ unsafe extern "C" fn logger(
     cat: *const c_char,
     msg: *const c_char,
 ) {
-    let msgs = unsafe { &*(env as *const Msgs) };
-    let c = unsafe { CStr::from_ptr(cat) }
-        .to_string_lossy()
-        .into_owned();
-    let m = unsafe { CStr::from_ptr(msg) }
-        .to_string_lossy()
-        .into_owned();
-    msgs.lock().unwrap().push((status, c, m));
+    unsafe { common::log::record(env, status, cat, msg) }
 }
 
 fn callbacks(msgs: &Msgs) -> fmi2CallbackFunctions {
@@ -92,6 +85,22 @@ fn instantiate3() -> fmi3Instance {
             None,
             null(),
         )
+    }
+}
+
+/// The same FMI 2 and FMI 3 instances side by side: wear acceleration `acc` (value reference
+/// `vr_acc`) set on both, then both initialized.
+unsafe fn initialize_pair(c2: fmi2Component, c3: fmi3Instance, vr_acc: u32, acc: f64) {
+    unsafe {
+        assert_eq!(fmi2SetReal(c2, &vr_acc, 1, &acc), OK);
+        assert_eq!(fmi3SetFloat64(c3, &vr_acc, 1, &acc, 1), OK);
+        assert_eq!(fmi2EnterInitializationMode(c2), OK);
+        assert_eq!(fmi2ExitInitializationMode(c2), OK);
+        assert_eq!(
+            fmi3EnterInitializationMode(c3, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(c3), OK);
     }
 }
 
@@ -601,18 +610,7 @@ fn fmi2_and_fmi3_agree_to_the_bit() {
         let c2 = instantiate(&cb, &guid(), false);
         let c3 = instantiate3();
         let acc = 1e6;
-        assert_eq!(fmi2SetReal(c2, &t.vr("wear.acceleration"), 1, &acc), OK);
-        assert_eq!(
-            fmi3SetFloat64(c3, &t.vr("wear.acceleration"), 1, &acc, 1),
-            OK
-        );
-        assert_eq!(fmi2EnterInitializationMode(c2), OK);
-        assert_eq!(fmi2ExitInitializationMode(c2), OK);
-        assert_eq!(
-            fmi3EnterInitializationMode(c3, false, 0.0, 0.0, false, 0.0),
-            OK
-        );
-        assert_eq!(fmi3ExitInitializationMode(c3), OK);
+        initialize_pair(c2, c3, t.vr("wear.acceleration"), acc);
         let (mut a, mut b, mut e, mut last) = (false, false, false, 0.0);
         let mut time = 0.0;
         for k in 0..40 {
@@ -797,18 +795,7 @@ fn fmi2_compliant_and_fmi3_compliant_agree_to_the_bit() {
             ERROR
         );
         let acc = 1e6;
-        assert_eq!(fmi2SetReal(c2, &t.vr("wear.acceleration"), 1, &acc), OK);
-        assert_eq!(
-            fmi3SetFloat64(c3, &t.vr("wear.acceleration"), 1, &acc, 1),
-            OK
-        );
-        assert_eq!(fmi2EnterInitializationMode(c2), OK);
-        assert_eq!(fmi2ExitInitializationMode(c2), OK);
-        assert_eq!(
-            fmi3EnterInitializationMode(c3, false, 0.0, 0.0, false, 0.0),
-            OK
-        );
-        assert_eq!(fmi3ExitInitializationMode(c3), OK);
+        initialize_pair(c2, c3, t.vr("wear.acceleration"), acc);
         // flange_b speed / flange_a speed: the rigid kinematics φ_b = φ_a/i, i = z₂/z₁
         let ratio = p.pinion.teeth as f64 / p.wheel.teeth as f64;
         let (mut a, mut b, mut e, mut last) = (false, false, false, 0.0);

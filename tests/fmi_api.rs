@@ -5,9 +5,9 @@ use gearwear::fmi::variables::VarTable;
 use gearwear::fmi::*;
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::ptr::{null, null_mut};
-use std::sync::Mutex;
 
-type Msgs = Mutex<Vec<(c_int, String, String)>>;
+mod common;
+use common::log::Msgs;
 
 unsafe extern "C" fn logger(
     env: *mut c_void,
@@ -15,14 +15,7 @@ unsafe extern "C" fn logger(
     cat: *const c_char,
     msg: *const c_char,
 ) {
-    let msgs = unsafe { &*(env as *const Msgs) };
-    let c = unsafe { CStr::from_ptr(cat) }
-        .to_string_lossy()
-        .into_owned();
-    let m = unsafe { CStr::from_ptr(msg) }
-        .to_string_lossy()
-        .into_owned();
-    msgs.lock().unwrap().push((status, c, m));
+    unsafe { common::log::record(env, status, cat, msg) }
 }
 
 fn token() -> CString {

@@ -1,6 +1,7 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 pub mod iso6336;
+pub mod log;
 use gearwear::Simulation;
 use gearwear::surface::Gear;
 

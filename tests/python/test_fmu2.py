@@ -114,8 +114,9 @@ def test_fmpy_simulate_fmi2():
     assert res["pinion.wear_depth[3,12]"][-1] > 0
 
 
-def run_pair(md2, unzip2, unzip3, md3, steps, h):
-    """The same run through FMU2Slave and FMU3Slave; returns (outputs2, outputs3) per step."""
+def start_pair(md2, unzip2, md3, unzip3):
+    """The same FMU through FMU2Slave and FMU3Slave, wear acceleration 1e6, both initialized at
+    t = 0; returns (fmu2, fmu3, value references 2, value references 3)."""
     vr2 = {v.name: v.valueReference for v in md2.modelVariables}
     vr3 = {v.name: v.valueReference for v in md3.modelVariables}
     f2 = FMU2Slave(guid=md2.guid, unzipDirectory=unzip2, modelIdentifier="HelicalGearWear", instanceName="a")
@@ -129,6 +130,12 @@ def run_pair(md2, unzip2, unzip3, md3, steps, h):
     f2.exitInitializationMode()
     f3.enterInitializationMode(startTime=0.0)
     f3.exitInitializationMode()
+    return f2, f3, vr2, vr3
+
+
+def run_pair(md2, unzip2, unzip3, md3, steps, h):
+    """The same run through FMU2Slave and FMU3Slave; returns (outputs2, outputs3) per step."""
+    f2, f3, vr2, vr3 = start_pair(md2, unzip2, md3, unzip3)
     nf = 24
     out2, out3 = [], []
     t = 0.0
@@ -501,20 +508,8 @@ def test_compliant_fmi2_equals_fmi3(tmp_path):
         with zipfile.ZipFile(path) as z:
             z.extractall(d)
     md2, md3 = read_model_description(d2), read_model_description(d3)
-    vr2 = {v.name: v.valueReference for v in md2.modelVariables}
-    vr3 = {v.name: v.valueReference for v in md3.modelVariables}
     outs = ["flange_a.tau", "flange_b.tau", "mesh_force", "transmission_error", "pinion.wear_depth_max"]
-    f2 = FMU2Slave(guid=md2.guid, unzipDirectory=d2, modelIdentifier="HelicalGearWear", instanceName="a")
-    f3 = FMU3Slave(guid=md3.guid, unzipDirectory=d3, modelIdentifier="HelicalGearWear", instanceName="b")
-    f2.instantiate()
-    f3.instantiate()
-    f2.setReal([vr2["wear.acceleration"]], [1e6])
-    f3.setFloat64([vr3["wear.acceleration"]], [1e6])
-    f2.setupExperiment(startTime=0.0)
-    f2.enterInitializationMode()
-    f2.exitInitializationMode()
-    f3.enterInitializationMode(startTime=0.0)
-    f3.exitInitializationMode()
+    f2, f3, vr2, vr3 = start_pair(md2, d2, md3, d3)
     t, h = 0.0, 1e-3
     a, b = [], []
     for _ in range(20):
