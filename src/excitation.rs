@@ -304,7 +304,7 @@ impl TablePlan {
     ) -> Result<usize, LtcaError> {
         let mut iterations = 0;
         let (pairs, slices) = (self.pairs, self.slices);
-        let pos = ltca.position(i as f64 / self.positions as f64);
+        let pos = ltca.table_position(i, self.positions);
         let mut prev: Option<crate::ltca::Solution> = None;
         let mut older: Option<crate::ltca::Solution> = None;
         for (j, &p) in self.load_levels.iter().enumerate() {

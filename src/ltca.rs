@@ -24,7 +24,7 @@ use crate::geometry::PairGeometry;
 use crate::params::Params;
 use crate::surface::{Gear, Surfaces, slice_positions};
 use std::fmt;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 /// LTCA failure (no contact, no convergence).
 #[derive(Clone, Debug, PartialEq)]
@@ -165,6 +165,11 @@ pub struct LtcaModel {
     wb: (f64, f64),
     /// Turning angle and arc length of the pinion's and the wheel's tip edge arcs.
     arc_extent: [(f64, f64); 2],
+    /// Flexibility blocks λ_G of the table positions i/N (N = `mesh_positions`), one per loaded
+    /// tooth pair: they depend on the geometry only (tooth compliances along the contact lines,
+    /// slice coupling), so each is computed by the first table build that needs it and reused by
+    /// every later build with this model (the same values bit for bit).
+    flex_blocks: Vec<OnceLock<Vec<Vec<f64>>>>,
 }
 
 impl LtcaModel {
@@ -214,7 +219,13 @@ impl LtcaModel {
 
             wb: weber_banaschek_constants(params.young_modulus, params.poisson_ratio),
             arc_extent: [geo.edge.arc_extent(0), geo.edge.arc_extent(1)],
+            flex_blocks: (0..params.mesh_positions).map(|_| OnceLock::new()).collect(),
         }
+    }
+
+    /// An empty flexibility cache (after the compliances changed).
+    fn clear_flex_cache(&mut self) {
+        self.flex_blocks = (0..self.flex_blocks.len()).map(|_| OnceLock::new()).collect();
     }
 }
 
@@ -263,6 +274,7 @@ impl<'a> Ltca<'a> {
         let m = Arc::make_mut(&mut self.m);
         m.pinion = m.pinion.clone().scaled(pinion);
         m.wheel = m.wheel.clone().scaled(wheel);
+        m.clear_flex_cache();
         self
     }
 
@@ -280,6 +292,22 @@ impl<'a> Ltca<'a> {
     /// Compliances there are taken at the nearest point of the active profile (A or E).
     /// Face-end chamfers shorten the end slices' contact length to the unchamfered face.
     pub fn position(&self, phase: f64) -> Position {
+        self.position_with(phase, None)
+    }
+
+    /// [`Ltca::position`] at table position i of n (phase i/n), its flexibility blocks taken from
+    /// the model's cache when n is the model's `mesh_positions` (the same position bit for bit).
+    pub fn table_position(&self, i: usize, n: usize) -> Position {
+        let phase = i as f64 / n as f64;
+        match self.m.flex_blocks.get(i) {
+            Some(slot) if n == self.m.flex_blocks.len() => self.position_with(phase, Some(slot)),
+            _ => self.position_with(phase, None),
+        }
+    }
+
+    fn position_with(&self, phase: f64, cache: Option<&OnceLock<Vec<Vec<f64>>>>) -> Position {
+        let cached = cache.and_then(|c| c.get());
+        let mut computed: Vec<Vec<f64>> = Vec::new();
         let geo = self.geo;
         let n = self.m.faces.len();
         let (a, e) = (geo.contact_start, geo.contact_end);
@@ -342,25 +370,37 @@ impl<'a> Ltca<'a> {
             if active.is_empty() {
                 continue;
             }
-            // local slice compliances along the whole tooth (clamped to the active profile outside it)
-            for k in 0..n {
-                let g = gs[k].clamp(a, e);
-                let (r1, r2) = (geo.pinion_roll(g), geo.wheel_roll(g));
-                c1[k] = self.m.pinion.per_width(r1) / self.m.dz;
-                c2[k] = self.m.wheel.per_width(r2) / self.m.dz;
-                // chordal tooth thickness at the load point (bending length of the coupling)
-                t1[k] = 2.0 * self.m.pinion.half_thickness(r1);
-                t2[k] = 2.0 * self.m.wheel.half_thickness(r2);
-            }
-            tooth_flexibility_coupled(&c1, &t1, self.m.dz, &self.m.coupling[0], &mut l1);
-            tooth_flexibility_coupled(&c2, &t2, self.m.dz, &self.m.coupling[1], &mut l2);
             let start = pos.g.len();
             let m = active.len();
-            let mut block = vec![0.0; m * m];
-            for (ii, &ki) in active.iter().enumerate() {
-                for (jj, &kj) in active.iter().enumerate() {
-                    block[ii * m + jj] = l1[ki * n + kj] + l2[ki * n + kj];
+            let block = match cached {
+                Some(blocks) => blocks[pos.blocks.len()].clone(),
+                None => {
+                    // local slice compliances along the whole tooth (clamped to the active
+                    // profile outside it)
+                    for k in 0..n {
+                        let g = gs[k].clamp(a, e);
+                        let (r1, r2) = (geo.pinion_roll(g), geo.wheel_roll(g));
+                        c1[k] = self.m.pinion.per_width(r1) / self.m.dz;
+                        c2[k] = self.m.wheel.per_width(r2) / self.m.dz;
+                        // chordal tooth thickness at the load point (bending length of the coupling)
+                        t1[k] = 2.0 * self.m.pinion.half_thickness(r1);
+                        t2[k] = 2.0 * self.m.wheel.half_thickness(r2);
+                    }
+                    tooth_flexibility_coupled(&c1, &t1, self.m.dz, &self.m.coupling[0], &mut l1);
+                    tooth_flexibility_coupled(&c2, &t2, self.m.dz, &self.m.coupling[1], &mut l2);
+                    let mut block = vec![0.0; m * m];
+                    for (ii, &ki) in active.iter().enumerate() {
+                        for (jj, &kj) in active.iter().enumerate() {
+                            block[ii * m + jj] = l1[ki * n + kj] + l2[ki * n + kj];
+                        }
+                    }
+                    if cache.is_some() {
+                        computed.push(block.clone());
+                    }
+                    block
                 }
+            };
+            for &ki in &active {
                 let (frac, g) = part[ki];
                 // reach of the edge influence beyond the junctions A', E' along the LoA: the
                 // curvature blending extends a contact half-width (≈ 0.04 m_n) in arc length there
@@ -401,6 +441,10 @@ impl<'a> Ltca<'a> {
                 pos.wheel_lever.push(wheel_lever);
             }
             pos.blocks.push((start, m, block));
+        }
+        if let (Some(c), None) = (cache, cached) {
+            // another thread may have filled the slot meanwhile: the same blocks
+            let _ = c.set(computed);
         }
         pos
     }
