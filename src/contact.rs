@@ -45,13 +45,20 @@ pub fn weber_banaschek_constants(e: f64, nu: f64) -> (f64, f64) {
 /// (the same values bit for bit).
 #[inline]
 pub fn weber_banaschek_with(w: f64, a: f64, h1: f64, h2: f64, c: f64, kappa: f64) -> (f64, f64) {
+    weber_banaschek_logs(w, (2.0 * h1 / a).ln(), (2.0 * h2 / a).ln(), c, kappa)
+}
+
+/// [`weber_banaschek_with`] from the two logarithms yᵢ = ln(2hᵢ/a) (a caller that keeps ln(2hᵢ)
+/// needs one logarithm, ln a, per evaluation).
+#[inline]
+pub fn weber_banaschek_logs(w: f64, y1: f64, y2: f64, c: f64, kappa: f64) -> (f64, f64) {
     // smooth max(y, 1) and its derivative with respect to y
     let smax = |y: f64| {
         let r = ((y - 1.0).powi(2) + 0.01).sqrt();
         (0.5 * (y + 1.0 + r), 0.5 * (1.0 + (y - 1.0) / r))
     };
-    let (l1, d1) = smax((2.0 * h1 / a).ln());
-    let (l2, d2) = smax((2.0 * h2 / a).ln());
+    let (l1, d1) = smax(y1);
+    let (l2, d2) = smax(y2);
     let l = l1 + l2 - 2.0 * kappa;
     // a ∝ sqrt(w): dy/dw = −1/(2w), so d/dw [w·L(y)] = L(y) − L'(y)/2
     (c * w * l, c * (l - 0.5 * (d1 + d2)))
@@ -82,5 +89,11 @@ mod tests {
         // hand evaluation of the closed form: a = 0.210 mm, ln(2h/a) = 3.64 + 3.86, κ = 0.214,
         // c = 2.76e-12 m²/N → u = 2.76e-12 · 2e5 · 7.07 = 3.90 µm
         assert!((u(w) - 3.90e-6).abs() < 0.02e-6, "{}", u(w));
+        // ln(2h/a) = ln 2h − ln a: the same approach to rounding
+        let a = half_width(w, r, es);
+        let (c, kappa) = weber_banaschek_constants(e, nu);
+        let (ul, dl) =
+            weber_banaschek_logs(w, (2.0 * h1).ln() - a.ln(), (2.0 * h2).ln() - a.ln(), c, kappa);
+        assert!((ul - u(w)).abs() <= 1e-14 * u(w) && (dl - d).abs() <= 1e-14 * d);
     }
 }

@@ -17,7 +17,7 @@ use crate::compliance::{
 };
 use crate::contact::{
     contact_modulus, equivalent_radius, half_width, max_pressure, weber_banaschek_constants,
-    weber_banaschek_with,
+    weber_banaschek_logs,
 };
 use crate::edge::{EdgeTable, arc_turn, blended_radius};
 use crate::geometry::PairGeometry;
@@ -116,6 +116,12 @@ pub struct Position {
     wheel_lever: Vec<f64>,
     /// Blocks: (start, len, flexibility len×len row-major).
     blocks: Vec<(usize, usize, Vec<f64>)>,
+    /// Per point, for the contact term: dw/dF = cos β_b/length, 4R/(πE*) (a² = that·w, Hertz),
+    /// ln 2h₁ and ln 2h₂ (Weber–Banaschek).
+    dwdf: Vec<f64>,
+    hertz: Vec<f64>,
+    ln_2h1: Vec<f64>,
+    ln_2h2: Vec<f64>,
 }
 
 impl Position {
@@ -327,6 +333,10 @@ impl<'a> Ltca<'a> {
             lever: vec![],
             wheel_lever: vec![],
             blocks: vec![],
+            dwdf: vec![],
+            hertz: vec![],
+            ln_2h1: vec![],
+            ln_2h2: vec![],
         };
         let mut c1 = vec![0.0; n];
         let mut c2 = vec![0.0; n];
@@ -442,6 +452,12 @@ impl<'a> Ltca<'a> {
             }
             pos.blocks.push((start, m, block));
         }
+        for i in 0..pos.len() {
+            pos.dwdf.push(self.m.cos_bb / pos.width[i]);
+            pos.hertz.push(4.0 * pos.radius[i] / (std::f64::consts::PI * self.m.e_star));
+            pos.ln_2h1.push((2.0 * pos.h1[i]).ln());
+            pos.ln_2h2.push((2.0 * pos.h2[i]).ln());
+        }
         if let (Some(c), None) = (cache, cached) {
             // another thread may have filled the slot meanwhile: the same blocks
             let _ = c.set(computed);
@@ -550,12 +566,14 @@ impl<'a> Ltca<'a> {
     /// Contact approach u_L and its derivative with respect to the point load F.
     #[inline(always)]
     fn contact_term(&self, pos: &Position, i: usize, f: f64, f_floor: f64) -> (f64, f64) {
-        let dwdf = self.m.cos_bb / pos.width[i];
+        let dwdf = pos.dwdf[i];
         let ff = f.max(f_floor);
-        let w = self.line_load(ff, pos.width[i]);
-        let a = half_width(w, pos.radius[i], self.m.e_star);
+        let w = ff * dwdf;
+        // Hertz half-width a = sqrt(4wR/(πE*)): ln(2h/a) = ln 2h − ½·ln(4wR/(πE*)), one
+        // logarithm for both bodies
+        let ln_a = 0.5 * (pos.hertz[i] * w).ln();
         let (c, kappa) = self.m.wb;
-        let (u, du) = weber_banaschek_with(w, a, pos.h1[i], pos.h2[i], c, kappa);
+        let (u, du) = weber_banaschek_logs(w, pos.ln_2h1[i] - ln_a, pos.ln_2h2[i] - ln_a, c, kappa);
         let dudf = du * dwdf;
         if f >= f_floor {
             (u, dudf)
@@ -625,11 +643,22 @@ impl<'a> Ltca<'a> {
                 let t = (force - pb) / (pb - pa);
                 let mut sum = 0.0;
                 for (i, (cb, ca)) in b.points.iter().zip(&a.points).enumerate() {
-                    let fi = cb.load + t * (cb.load - ca.load);
-                    active[i] = cb.load > 0.0 && fi > 0.0;
-                    if active[i] {
-                        f[i] = fi;
-                        sum += cb.lever * fi;
+                    if cb.load > 0.0 {
+                        let fi = cb.load + t * (cb.load - ca.load);
+                        active[i] = fi > 0.0;
+                        if active[i] {
+                            f[i] = fi;
+                            sum += cb.lever * fi;
+                        }
+                    } else {
+                        // an unloaded point whose extrapolated gap closes starts loaded (at the
+                        // floor load, as the active-set step adds points)
+                        let gap = cb.residual + t * (cb.residual - ca.residual);
+                        active[i] = gap < 0.0;
+                        if active[i] {
+                            f[i] = f_floor;
+                            sum += cb.lever * f_floor;
+                        }
                     }
                 }
                 if sum > 0.0 {
