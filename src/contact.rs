@@ -92,8 +92,13 @@ mod tests {
         // ln(2h/a) = ln 2h − ln a: the same approach to rounding
         let a = half_width(w, r, es);
         let (c, kappa) = weber_banaschek_constants(e, nu);
-        let (ul, dl) =
-            weber_banaschek_logs(w, (2.0 * h1).ln() - a.ln(), (2.0 * h2).ln() - a.ln(), c, kappa);
+        let (ul, dl) = weber_banaschek_logs(
+            w,
+            (2.0 * h1).ln() - a.ln(),
+            (2.0 * h2).ln() - a.ln(),
+            c,
+            kappa,
+        );
         assert!((ul - u(w)).abs() <= 1e-14 * u(w) && (dl - d).abs() <= 1e-14 * d);
     }
 }

@@ -225,13 +225,17 @@ impl LtcaModel {
 
             wb: weber_banaschek_constants(params.young_modulus, params.poisson_ratio),
             arc_extent: [geo.edge.arc_extent(0), geo.edge.arc_extent(1)],
-            flex_blocks: (0..params.mesh_positions).map(|_| OnceLock::new()).collect(),
+            flex_blocks: (0..params.mesh_positions)
+                .map(|_| OnceLock::new())
+                .collect(),
         }
     }
 
     /// An empty flexibility cache (after the compliances changed).
     fn clear_flex_cache(&mut self) {
-        self.flex_blocks = (0..self.flex_blocks.len()).map(|_| OnceLock::new()).collect();
+        self.flex_blocks = (0..self.flex_blocks.len())
+            .map(|_| OnceLock::new())
+            .collect();
     }
 }
 
@@ -454,7 +458,8 @@ impl<'a> Ltca<'a> {
         }
         for i in 0..pos.len() {
             pos.dwdf.push(self.m.cos_bb / pos.width[i]);
-            pos.hertz.push(4.0 * pos.radius[i] / (std::f64::consts::PI * self.m.e_star));
+            pos.hertz
+                .push(4.0 * pos.radius[i] / (std::f64::consts::PI * self.m.e_star));
             pos.ln_2h1.push((2.0 * pos.h1[i]).ln());
             pos.ln_2h2.push((2.0 * pos.h2[i]).ln());
         }
