@@ -765,6 +765,42 @@ impl<'a> Ltca<'a> {
         f_floor: f64,
         iterations: &mut usize,
     ) -> Result<f64, LtcaError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked above)
+            return unsafe { self.newton_avx(pos, force, active, f, f_floor, iterations) };
+        }
+        self.newton_impl(pos, force, active, f, f_floor, iterations)
+    }
+
+    /// [`Ltca::newton`] compiled for AVX (the four partial sums of the Cholesky kernel's dot
+    /// products in one register). The same operations in the same order (AVX adds no fused
+    /// multiply-add, floating-point sums are not reassociated): the same values bit for bit as
+    /// the baseline x86-64 code, `tests` in `kernel_tests`.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn newton_avx(
+        &self,
+        pos: &Position,
+        force: f64,
+        active: &[bool],
+        f: &mut [f64],
+        f_floor: f64,
+        iterations: &mut usize,
+    ) -> Result<f64, LtcaError> {
+        self.newton_impl(pos, force, active, f, f_floor, iterations)
+    }
+
+    #[inline(always)]
+    fn newton_impl(
+        &self,
+        pos: &Position,
+        force: f64,
+        active: &[bool],
+        f: &mut [f64],
+        f_floor: f64,
+        iterations: &mut usize,
+    ) -> Result<f64, LtcaError> {
         let mut xi = 0.0;
         let n = f.len();
         // the active points of every block and their dense flexibility sub-block, gathered once
@@ -971,6 +1007,7 @@ fn dot2(x1: &[f64], x2: &[f64], y: &[f64]) -> (f64, f64) {
 /// (row-major n×n; the lower triangle is read and overwritten by L, row-oriented left-looking
 /// variant with contiguous dot products, two rows per pass). Returns false if a pivot is not
 /// positive.
+#[inline(always)]
 fn cholesky_small(a: &mut [f64], n: usize) -> bool {
     let a = &mut a[..n * n];
     for j in 0..n {
@@ -998,6 +1035,7 @@ fn cholesky_small(a: &mut [f64], n: usize) -> bool {
 }
 
 /// Solve L·Lᵀ·x = b for two right-hand sides in place (L from [`cholesky_small`]).
+#[inline(always)]
 fn cholesky_solve2(l: &[f64], n: usize, b: &mut [[f64; 2]]) {
     let (l, b) = (&l[..n * n], &mut b[..n]);
     // L y = b (rows of L)
@@ -1026,6 +1064,46 @@ fn cholesky_solve2(l: &[f64], n: usize, b: &mut [[f64; 2]]) {
 #[cfg(test)]
 mod kernel_tests {
     use super::*;
+
+    /// The AVX build of the Newton loop gives the baseline x86-64 build's loads and approach bit
+    /// for bit (yuan2025, every 5th table position, from loads 10 % off a solution).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx_newton_is_bit_identical_to_the_baseline() {
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return;
+        }
+        let p = Params::preset("yuan2025").unwrap();
+        let geo = PairGeometry::new(&p).unwrap();
+        let surf = Surfaces::new(&p, &geo).unwrap();
+        let ltca = Ltca::new(&p, &geo, &surf).unwrap();
+        let force = geo.mesh_force_from_torque(p.input_torque);
+        let mut compared = 0;
+        for i in (0..96).step_by(5) {
+            let pos = ltca.table_position(i, 96);
+            let sol = ltca.solve_at(&pos, force).unwrap();
+            let active: Vec<bool> = sol.points.iter().map(|c| c.load > 0.0).collect();
+            let start: Vec<f64> = sol
+                .points
+                .iter()
+                .enumerate()
+                .map(|(k, c)| c.load * if k % 2 == 0 { 1.1 } else { 0.9 })
+                .collect();
+            let f_floor = 1e-9 * force / pos.len() as f64;
+            let (mut fa, mut fb) = (start.clone(), start);
+            let (mut ia, mut ib) = (0, 0);
+            let xa = ltca.newton_impl(&pos, force, &active, &mut fa, f_floor, &mut ia);
+            let xb = unsafe { ltca.newton_avx(&pos, force, &active, &mut fb, f_floor, &mut ib) };
+            let (xa, xb) = (xa.unwrap(), xb.unwrap());
+            assert_eq!(xa.to_bits(), xb.to_bits(), "position {i}: approach");
+            assert!(ia == ib && ia > 1, "position {i}: iterations {ia} {ib}");
+            for (a, b) in fa.iter().zip(&fb) {
+                assert_eq!(a.to_bits(), b.to_bits(), "position {i}: loads");
+            }
+            compared += 1;
+        }
+        assert!(compared > 10);
+    }
 
     /// The small kernel solves SPD systems to rounding (residual against the matrix) and refuses
     /// an indefinite one.
