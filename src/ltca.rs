@@ -680,10 +680,15 @@ impl<'a> Ltca<'a> {
                 }
             }
             _ => {
-                // start: points near first contact carry the load
+                // start: points whose clearance is within the expected approach of the first
+                // contact carry the load; the approach estimated from the mesh stiffness of
+                // ISO 6336-1 (c_γα = c′·(0.75 ε_α + 0.25), c′ ≈ 14 N/(mm·µm) for solid steel
+                // gears; an estimate for the start only: the active-set iteration corrects it)
                 let eps_min = pos.clearance.iter().cloned().fold(f64::INFINITY, f64::min);
+                let c_gamma = 14e9 * (0.75 * self.geo.transverse_contact_ratio + 0.25);
+                let reach = (force / (c_gamma * self.geo.face_width)).min(50e-6);
                 for i in 0..n {
-                    active[i] = pos.clearance[i] <= eps_min + 50e-6;
+                    active[i] = pos.clearance[i] <= eps_min + reach;
                 }
                 let n_act = active.iter().filter(|a| **a).count() as f64;
                 for i in 0..n {
