@@ -125,6 +125,17 @@ pub struct Position {
 }
 
 impl Position {
+    /// λ_ii: the diagonal entry of the flexibility of point i.
+    fn self_flexibility(&self, i: usize) -> f64 {
+        let (start, m, blk) = self
+            .blocks
+            .iter()
+            .find(|(s, m, _)| i >= *s && i < s + m)
+            .expect("every point lies in a block");
+        let k = i - start;
+        blk[k * m + k]
+    }
+
     pub fn len(&self) -> usize {
         self.g.len()
     }
@@ -656,13 +667,13 @@ impl<'a> Ltca<'a> {
                             sum += cb.lever * fi;
                         }
                     } else {
-                        // an unloaded point whose extrapolated gap closes starts loaded (at the
-                        // floor load, as the active-set step adds points)
+                        // an unloaded point whose extrapolated gap closes starts loaded, with
+                        // the load that its own flexibility λ_ii needs to close the gap
                         let gap = cb.residual + t * (cb.residual - ca.residual);
                         active[i] = gap < 0.0;
                         if active[i] {
-                            f[i] = f_floor;
-                            sum += cb.lever * f_floor;
+                            f[i] = (-gap / pos.self_flexibility(i)).max(f_floor);
+                            sum += cb.lever * f[i];
                         }
                     }
                 }
