@@ -658,23 +658,28 @@ impl<'a> Ltca<'a> {
                 let (pb, pa) = (total(b), total(a));
                 let t = (force - pb) / (pb - pa);
                 let mut sum = 0.0;
+                // extrapolate the signed gap s = d − λ_ii·F (the residual gap d of an unloaded
+                // point, −λ_ii·F of a loaded one): linear in the force across a point's entry
+                // into contact, where its load has a kink; a point starts loaded with F = −s/λ_ii
+                // where s < 0 (for a point loaded at both forces: the linear extrapolation of F)
                 for (i, (cb, ca)) in b.points.iter().zip(&a.points).enumerate() {
-                    if cb.load > 0.0 {
-                        let fi = cb.load + t * (cb.load - ca.load);
-                        active[i] = fi > 0.0;
-                        if active[i] {
-                            f[i] = fi;
-                            sum += cb.lever * fi;
+                    let lam = pos.self_flexibility(i);
+                    let signed = |c: &ContactPoint| {
+                        if c.load > 0.0 {
+                            -lam * c.load
+                        } else {
+                            c.residual
                         }
-                    } else {
-                        // an unloaded point whose extrapolated gap closes starts loaded, with
-                        // the load that its own flexibility λ_ii needs to close the gap
-                        let gap = cb.residual + t * (cb.residual - ca.residual);
-                        active[i] = gap < 0.0;
-                        if active[i] {
-                            f[i] = (-gap / pos.self_flexibility(i)).max(f_floor);
-                            sum += cb.lever * f[i];
-                        }
+                    };
+                    let s_pred = signed(cb) + t * (signed(cb) - signed(ca));
+                    active[i] = s_pred < 0.0;
+                    if active[i] {
+                        f[i] = if cb.load > 0.0 && ca.load > 0.0 {
+                            cb.load + t * (cb.load - ca.load)
+                        } else {
+                            (-s_pred / lam).max(f_floor)
+                        };
+                        sum += cb.lever * f[i];
                     }
                 }
                 if sum > 0.0 {
