@@ -689,11 +689,32 @@ impl<'a> Ltca<'a> {
                 }
             }
             (Some(s), _) if s.points.len() == n && s.points.iter().any(|c| c.load > 0.0) => {
-                let sum: f64 = s.points.iter().map(|c| c.lever * c.load).sum();
+                // loaded points: their loads scaled to the force; unloaded ones: the residual
+                // gap extrapolated linearly from the unloaded mesh (gap ε − c·ξ₀ at first
+                // contact ξ₀ = min ε/c), loaded as above where it closes
+                let pb: f64 = total(s);
+                let t = (force - pb) / pb;
+                let xi0 = (0..n)
+                    .map(|i| pos.clearance[i] / pos.lever[i])
+                    .fold(f64::INFINITY, f64::min);
+                let mut sum = 0.0;
                 for (i, c) in s.points.iter().enumerate() {
-                    active[i] = c.load > 0.0;
-                    f[i] = c.load * force / sum;
+                    if c.load > 0.0 {
+                        active[i] = true;
+                        f[i] = c.load;
+                    } else {
+                        let r0 = pos.clearance[i] - pos.lever[i] * xi0;
+                        let s_pred = c.residual + t * (c.residual - r0);
+                        active[i] = s_pred < 0.0;
+                        if active[i] {
+                            f[i] = (-s_pred / pos.self_flexibility(i) / (1.0 + t)).max(f_floor);
+                        }
+                    }
+                    if active[i] {
+                        sum += c.lever * f[i];
+                    }
                 }
+                f.iter_mut().for_each(|v| *v *= force / sum);
             }
             _ => {
                 // start: points whose clearance is within the expected approach of the first
