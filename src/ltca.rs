@@ -8,8 +8,8 @@
 //! pairs are not coupled (body/rim coupling between adjacent teeth is neglected).
 //! The nonlinear contact term u_L is Weber–Banaschek (load-dependent).
 //! Solver: active-set iteration on the complementarity conditions with a Newton loop for u_L,
-//! each Newton step solving the block system by Cholesky (faer) and eliminating ξ with the
-//! load balance (Schur complement on the single unknown ξ), so Σ F = P holds to rounding
+//! each Newton step solving the block system by a small dense Cholesky kernel and eliminating ξ
+//! with the load balance (Schur complement on the single unknown ξ), so Σ F = P holds to rounding
 //! (Σ c·F = P with the lever factors c of contacts off the line of action, see `position`).
 
 use crate::compliance::{

@@ -35,7 +35,9 @@ fn bits(t: &MeshTables) -> Vec<u64> {
 }
 
 /// Positions solved in reverse order and assembled, the sequential build, the rayon build and a
-/// build with a shared surface-independent model give the same tables bit for bit.
+/// build with a shared surface-independent model give the same tables bit for bit; so do the
+/// later builds with that model, which take the positions' flexibility blocks from its cache
+/// (filled by the first).
 #[test]
 fn positions_solved_in_any_order_give_the_same_tables() {
     let m = small();
@@ -43,6 +45,7 @@ fn positions_solved_in_any_order_give_the_same_tables() {
     let par = MeshTables::build_with(&m.p, &m.geo, &m.surf, true).unwrap();
     let model = Arc::new(LtcaModel::new(&m.p, &m.geo));
     let shared = MeshTables::build_with_model(&m.p, &m.geo, &m.surf, model.clone(), false).unwrap();
+    let cached = MeshTables::build_with_model(&m.p, &m.geo, &m.surf, model.clone(), true).unwrap();
     let plan = TablePlan::new(&m.p, &m.geo);
     let ltca = Ltca::with_model(&m.p, &m.geo, &m.surf, model).unwrap();
     let mut parts: Vec<_> = (0..plan.positions)
@@ -54,6 +57,7 @@ fn positions_solved_in_any_order_give_the_same_tables() {
     for (name, t) in [
         ("rayon", &par),
         ("shared model", &shared),
+        ("shared model, filled cache", &cached),
         ("reversed", &assembled),
     ] {
         assert!(
