@@ -186,7 +186,53 @@ pub struct LtcaModel {
     /// tooth pair: they depend on the geometry only (tooth compliances along the contact lines,
     /// slice coupling), so each is computed by the first table build that needs it and reused by
     /// every later build with this model (the same values bit for bit).
-    flex_blocks: Vec<OnceLock<Vec<Vec<f64>>>>,
+    flex_blocks: Vec<OnceLock<Vec<FlexBlock>>>,
+}
+
+/// A cached flexibility block: its lower triangle row by row when the block is exactly symmetric
+/// (half the memory), else the whole m×m block.
+#[derive(Clone, Debug)]
+struct FlexBlock {
+    m: usize,
+    packed: bool,
+    v: Vec<f64>,
+}
+
+impl FlexBlock {
+    fn new(block: &[f64], m: usize) -> FlexBlock {
+        let symmetric = (0..m).all(|i| (0..i).all(|j| block[i * m + j] == block[j * m + i]));
+        if symmetric {
+            let mut v = Vec::with_capacity(m * (m + 1) / 2);
+            for i in 0..m {
+                v.extend_from_slice(&block[i * m..i * m + i + 1]);
+            }
+            FlexBlock { m, packed: true, v }
+        } else {
+            FlexBlock {
+                m,
+                packed: false,
+                v: block.to_vec(),
+            }
+        }
+    }
+
+    /// The m×m block, the same values bit for bit as the block it was made from.
+    fn block(&self) -> Vec<f64> {
+        if !self.packed {
+            return self.v.clone();
+        }
+        let m = self.m;
+        let mut b = vec![0.0; m * m];
+        let mut k = 0;
+        for i in 0..m {
+            for j in 0..=i {
+                b[i * m + j] = self.v[k];
+                b[j * m + i] = self.v[k];
+                k += 1;
+            }
+        }
+        b
+    }
 }
 
 impl LtcaModel {
@@ -326,9 +372,9 @@ impl<'a> Ltca<'a> {
         }
     }
 
-    fn position_with(&self, phase: f64, cache: Option<&OnceLock<Vec<Vec<f64>>>>) -> Position {
+    fn position_with(&self, phase: f64, cache: Option<&OnceLock<Vec<FlexBlock>>>) -> Position {
         let cached = cache.and_then(|c| c.get());
-        let mut computed: Vec<Vec<f64>> = Vec::new();
+        let mut computed: Vec<FlexBlock> = Vec::new();
         let geo = self.geo;
         let n = self.m.faces.len();
         let (a, e) = (geo.contact_start, geo.contact_end);
@@ -398,7 +444,7 @@ impl<'a> Ltca<'a> {
             let start = pos.g.len();
             let m = active.len();
             let block = match cached {
-                Some(blocks) => blocks[pos.blocks.len()].clone(),
+                Some(blocks) => blocks[pos.blocks.len()].block(),
                 None => {
                     // local slice compliances along the whole tooth (clamped to the active
                     // profile outside it)
@@ -420,7 +466,7 @@ impl<'a> Ltca<'a> {
                         }
                     }
                     if cache.is_some() {
-                        computed.push(block.clone());
+                        computed.push(FlexBlock::new(&block, m));
                     }
                     block
                 }
