@@ -66,6 +66,19 @@ impl FrictionTable {
     /// Build from the LTCA tables of one flank with the parameters (oil temperature, roughness,
     /// friction model).
     pub fn build(p: &Params, geo: &PairGeometry, t: &MeshTables) -> FrictionTable {
+        let g = FrictionTable::rows(p, geo, t, 0..t.positions);
+        FrictionTable::from_rows(p, geo, t, g)
+    }
+
+    /// G of the engagement positions `range` of `t` (index (i − range.start)·L + j): the rows of
+    /// [`FrictionTable::build`], each position computed on its own, so a table assembled from
+    /// rows built in any split ([`FrictionTable::from_rows`]) is the same bit for bit.
+    pub fn rows(
+        p: &Params,
+        geo: &PairGeometry,
+        t: &MeshTables,
+        range: std::ops::Range<usize>,
+    ) -> Vec<f64> {
         let constant = p.friction.coefficient > 0.0;
         let u = geo.ratio();
         let cos_bb = geo.base_helix_angle.cos();
@@ -78,11 +91,14 @@ impl FrictionTable {
             0.5 * (tri::ra_from_rq(p.pinion.roughness_rq) + tri::ra_from_rq(p.wheel.roughness_rq));
         let x_l = p.friction.lubricant_factor;
         let (nl, np, nf) = (t.load_levels.len(), t.pairs, t.slices);
-        let mut g = vec![0.0; t.positions * nl];
+        let range = range.start.min(t.positions)..range.end.min(t.positions);
+        let mut g = vec![0.0; range.len() * nl];
         let have_lengths = t.lengths.len() == t.loads.len();
         // X_L = 0: a lossless mesh (both models)
-        let positions = if x_l > 0.0 { t.positions } else { 0 };
-        for i in 0..positions {
+        if !(x_l > 0.0) {
+            return g;
+        }
+        for (r, i) in range.clone().enumerate() {
             let phase = i as f64 / t.positions as f64;
             for (j, &level) in t.load_levels.iter().enumerate() {
                 let base = (i * nl + j) * np * nf;
@@ -119,9 +135,22 @@ impl FrictionTable {
                         tri::schlenk_friction(w, s_sum, rho_red, 1e-3, ra, x_l) * f * arm
                     };
                 }
-                g[i * nl + j] = acc;
+                g[r * nl + j] = acc;
             }
         }
+        g
+    }
+
+    /// The table of `t` from its rows `g` (all positions in order, [`FrictionTable::rows`]).
+    pub fn from_rows(p: &Params, geo: &PairGeometry, t: &MeshTables, g: Vec<f64>) -> FrictionTable {
+        assert_eq!(
+            g.len(),
+            t.positions * t.load_levels.len(),
+            "one row per position"
+        );
+        let constant = p.friction.coefficient > 0.0;
+        let u = geo.ratio();
+        let cos_bb = geo.base_helix_angle.cos();
         // pitch point: ρ₁ = r_b1 tan α_wt, ρ₂ = r_b2 tan α_wt; v_Σ,C = ω₁·2ρ₁
         let rho_c = geo.line_of_action_length / (1.0 + u);
         let lub = tri::Lubricant::new(&p.lubricant);

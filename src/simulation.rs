@@ -179,6 +179,10 @@ pub struct Simulation {
     /// mesh_misalignment_tolerance of the current input).
     #[serde(default)]
     tables_misalignment_input: f64,
+    /// True if the last lagged update applied a wear model and friction table prepared off the
+    /// step path (a diagnostic; false after a restore).
+    #[serde(skip)]
+    last_update_prepared: bool,
 }
 
 impl Simulation {
@@ -316,6 +320,7 @@ impl Simulation {
             tables_torque: None,
             friction,
             tables_misalignment_input,
+            last_update_prepared: false,
         };
         sim.update_mesh_damping();
         sim.reset_to_static_equilibrium()?;
@@ -1347,6 +1352,11 @@ impl Simulation {
     fn finish_surface_update(&mut self) {
         self.wear.rebuild(&self.params, &self.geo, &self.surfaces);
         self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
+        self.finish_loads_and_count();
+    }
+
+    /// After new tables, node constants and friction table: mesh damping, point loads, count.
+    fn finish_loads_and_count(&mut self) {
         self.c_mesh_force = f64::NAN;
         self.update_mesh_damping();
         self.refresh_loads();
@@ -1425,7 +1435,7 @@ impl Simulation {
                 grid.arc_wear_applied.copy_from_slice(snap);
             }
         }
-        self.tables = u
+        let prepared = u
             .finish(
                 &self.params,
                 &self.geo,
@@ -1434,9 +1444,30 @@ impl Simulation {
                 self.params.threads == 1,
             )
             .map_err(SimError)?;
+        self.tables = prepared.tables;
         self.tables_torque = Some(torque);
-        self.finish_surface_update();
+        match (prepared.wear, prepared.friction) {
+            // built off the step path from the same parameters and surfaces
+            (Some(w), Some(f)) => {
+                self.wear.adopt_constants(w);
+                self.friction = f;
+                self.last_update_prepared = true;
+            }
+            _ => {
+                self.last_update_prepared = false;
+                self.wear.rebuild(&self.params, &self.geo, &self.surfaces);
+                self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
+            }
+        }
+        self.finish_loads_and_count();
         Ok(())
+    }
+
+    /// True if the last lagged surface update applied the wear model and friction table prepared
+    /// off the step path (false if they were rebuilt in the applying step because a parameter or
+    /// the flank grids changed during the lag).
+    pub fn last_update_prepared(&self) -> bool {
+        self.last_update_prepared
     }
 
     /// True while a lagged surface update is in flight.

@@ -19,10 +19,12 @@
 //! L = 0 is the update on the step path at step N.
 
 use crate::excitation::{MeshTables, PositionTable, TablePlan};
+use crate::friction::FrictionTable;
 use crate::geometry::PairGeometry;
 use crate::ltca::{Ltca, LtcaModel};
 use crate::params::Params;
 use crate::surface::Surfaces;
+use crate::wear::WearModel;
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Condvar, Mutex};
@@ -48,71 +50,215 @@ pub struct PendingUpdate {
     job: Option<Job>,
 }
 
-/// The build of the new tables, position by position: whoever claims a position (the step path
-/// or the worker thread) solves it; the tables are the same bit for bit whoever solved which.
+/// Chunks the friction-loss table of an update is built in (a chunk ≈ a quarter of a position's
+/// LTCA solves for yuan2025).
+const FRICTION_CHUNKS: usize = 4;
+
+/// What the step that applies an update swaps in, prepared off the step path from the snapshot:
+/// the tables, and — when the parameters and the flank grids at the apply step are those the
+/// job was started with (`Prepared::wear`/`friction` None otherwise) — the fresh wear model of
+/// the updated surfaces (`WearModel::new`, to be adopted with [`WearModel::adopt_constants`]) and
+/// the friction-loss table of the tables.
+pub struct Prepared {
+    pub tables: MeshTables,
+    pub wear: Option<WearModel>,
+    pub friction: Option<FrictionTable>,
+}
+
+/// Results of the units of a build (see [`Build`]).
+struct Slots {
+    done: Vec<bool>,
+    positions: Vec<Option<Result<PositionTable, String>>>,
+    wear: Option<Result<WearModel, String>>,
+    tables: Option<Result<Arc<MeshTables>, String>>,
+    friction: Vec<Option<Vec<f64>>>,
+}
+
+/// The build of everything an update applies, in units claimed in order from a shared counter:
+/// the N positions of the tables (each solved on its own), then the wear model of the updated
+/// surfaces, the assembly of the tables (waits for the positions), and the friction-loss table
+/// in `FRICTION_CHUNKS` chunks of positions (each waits for the assembly). Whoever claims a unit
+/// (the step path or the worker thread) does it; the results are the same bit for bit whoever
+/// did which.
 struct Build {
     plan: TablePlan,
+    /// Table parameters (the simulation's at the design torque of the update).
     params: Params,
+    /// The simulation's parameters when the build started (wear model, friction table).
+    sim_params: Params,
     geo: PairGeometry,
     surfaces: Surfaces,
     model: Arc<LtcaModel>,
-    /// Next position not yet claimed.
+    /// Next unit not yet claimed.
     next: AtomicUsize,
-    /// Set when the owning update is dropped: the worker claims no further position.
+    /// Set when the owning update is dropped: the worker claims no further unit.
     stop: AtomicBool,
-    results: Mutex<Vec<Option<Result<PositionTable, String>>>>,
+    slots: Mutex<Slots>,
     ready: Condvar,
 }
 
+/// `f` with a panic turned into an error.
+fn caught<T>(what: &str, f: impl FnOnce() -> Result<T, String>) -> Result<T, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f))
+        .unwrap_or_else(|_| Err(format!("surface update: the {what} panicked")))
+}
+
 impl Build {
-    fn solve(&self, i: usize) -> Result<PositionTable, String> {
-        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let ltca =
-                Ltca::with_model(&self.params, &self.geo, &self.surfaces, self.model.clone())?;
-            self.plan.solve_position(&ltca, i)
-        }))
-        .unwrap_or_else(|_| {
-            Err(crate::ltca::LtcaError(
-                "the table build panicked".to_string(),
-            ))
-        })
-        .map_err(|e| format!("surface update: {e}"))
+    fn units(&self) -> usize {
+        self.plan.positions + 2 + FRICTION_CHUNKS
     }
 
-    /// Claim and solve the next unclaimed position; false when all are claimed.
+    fn lock(&self) -> std::sync::MutexGuard<'_, Slots> {
+        self.slots.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Wait until `f` of the slots holds; returns the guard.
+    fn wait_for(&self, f: impl Fn(&Slots) -> bool) -> std::sync::MutexGuard<'_, Slots> {
+        let mut g = self.lock();
+        while !f(&g) {
+            g = self.ready.wait(g).unwrap_or_else(|e| e.into_inner());
+        }
+        g
+    }
+
+    fn solve(&self, i: usize) -> Result<PositionTable, String> {
+        caught("table build", || {
+            Ltca::with_model(&self.params, &self.geo, &self.surfaces, self.model.clone())
+                .and_then(|ltca| self.plan.solve_position(&ltca, i))
+                .map_err(|e| format!("surface update: {e}"))
+        })
+    }
+
+    /// Positions [`FrictionTable::rows`] chunk `k` covers.
+    fn chunk(&self, k: usize) -> std::ops::Range<usize> {
+        let n = self.plan.positions;
+        n * k / FRICTION_CHUNKS..n * (k + 1) / FRICTION_CHUNKS
+    }
+
+    /// Do unit `i` (see [`Build`]) and store its result.
+    fn run_unit(&self, i: usize) {
+        let n = self.plan.positions;
+        if i < n {
+            let r = self.solve(i);
+            self.lock().positions[i] = Some(r);
+        } else if i == n {
+            let w = caught("wear model", || {
+                Ok(WearModel::new(&self.sim_params, &self.geo, &self.surfaces))
+            });
+            self.lock().wear = Some(w);
+        } else if i == n + 1 {
+            let per: Result<Vec<PositionTable>, String> = {
+                let mut g = self.wait_for(|s| s.done[..n].iter().all(|&d| d));
+                g.positions
+                    .iter_mut()
+                    .map(|r| r.take().expect("solved"))
+                    .collect()
+            };
+            let t = per.and_then(|per| {
+                caught("table assembly", || Ok(self.plan.assemble(&self.geo, per)))
+            });
+            self.lock().tables = Some(t.map(Arc::new));
+        } else {
+            let k = i - n - 2;
+            let t = self
+                .wait_for(|s| s.done[n + 1])
+                .tables
+                .as_ref()
+                .and_then(|t| t.as_ref().ok().cloned());
+            // an error of the tables is the update's error: no rows needed
+            let rows = t.map(|t| {
+                let range = self.chunk(k);
+                caught("friction table", || {
+                    Ok(FrictionTable::rows(&self.sim_params, &self.geo, &t, range))
+                })
+            });
+            self.lock().friction[k] = rows.and_then(Result::ok);
+        }
+        self.lock().done[i] = true;
+        self.ready.notify_all();
+    }
+
+    /// Claim and do the next unclaimed unit; false when all are claimed.
     #[inline(never)]
     fn claim_one(&self) -> bool {
         let i = self.next.fetch_add(1, Ordering::SeqCst);
-        if i >= self.plan.positions {
+        if i >= self.units() {
             return false;
         }
-        let r = self.solve(i);
-        self.results.lock().unwrap_or_else(|e| e.into_inner())[i] = Some(r);
-        self.ready.notify_all();
+        self.run_unit(i);
         true
     }
 
-    /// Claim positions on the calling thread until at least `count` are claimed.
+    /// Claim units on the calling thread until at least `count` are claimed.
     fn claim_until(&self, count: usize) {
-        while self.next.load(Ordering::SeqCst) < count.min(self.plan.positions) {
+        while self.next.load(Ordering::SeqCst) < count.min(self.units()) {
             if !self.claim_one() {
                 break;
             }
         }
     }
 
-    /// All positions solved (the remaining ones here, then waiting for those in flight), assembled.
-    fn tables(&self) -> Result<MeshTables, String> {
-        self.claim_until(self.plan.positions);
-        let mut g = self.results.lock().unwrap_or_else(|e| e.into_inner());
-        while g.iter().any(Option::is_none) {
-            g = self.ready.wait(g).unwrap_or_else(|e| e.into_inner());
+    /// Every unit done (the remaining ones here, then waiting for those in flight): the prepared
+    /// parts (`take`: moved out of the slots, the build is not shared; cloned otherwise).
+    fn prepared(&self, take: bool) -> Result<Prepared, String> {
+        self.claim_until(self.units());
+        let mut g = self.wait_for(|s| s.done.iter().all(|&d| d));
+        let tables = match g.tables.take().expect("assembled") {
+            Ok(t) => {
+                g.tables = Some(Ok(t.clone()));
+                t
+            }
+            Err(e) => {
+                g.tables = Some(Err(e.clone()));
+                return Err(e);
+            }
+        };
+        let wear = match g.wear.as_ref().expect("built") {
+            Ok(_) if take => g.wear.take().and_then(Result::ok),
+            Ok(w) => Some(w.clone()),
+            Err(e) => return Err(e.clone()),
+        };
+        let friction = if g.friction.iter().all(Option::is_some) {
+            let mut rows = Vec::with_capacity(tables.positions * tables.load_levels.len());
+            for r in g.friction.iter() {
+                rows.extend_from_slice(r.as_ref().expect("built"));
+            }
+            Some(FrictionTable::from_rows(
+                &self.sim_params,
+                &self.geo,
+                &tables,
+                rows,
+            ))
+        } else {
+            None
+        };
+        if take {
+            g.tables = None;
         }
-        let mut per_position = Vec::with_capacity(g.len());
-        for r in g.iter() {
-            per_position.push(r.as_ref().expect("filled").clone()?);
-        }
-        Ok(self.plan.assemble(&self.geo, per_position))
+        drop(g);
+        let tables = Arc::try_unwrap(tables).unwrap_or_else(|t| (*t).clone());
+        Ok(Prepared {
+            tables,
+            wear,
+            friction,
+        })
+    }
+
+    /// True if the wear model and friction table prepared from the build's inputs are those of
+    /// the simulation's parameters `params` and surfaces `surfaces` (the snapshot applied): the
+    /// same parameters and flank grids (only the live wear differs, which neither reads).
+    fn matches(&self, params: &Params, surfaces: &Surfaces) -> bool {
+        let same = |a: &crate::surface::FlankGrid, b: &crate::surface::FlankGrid| {
+            a.roll == b.roll
+                && a.face == b.face
+                && a.modification == b.modification
+                && a.wear_applied == b.wear_applied
+                && a.arc == b.arc
+                && a.arc_wear_applied == b.arc_wear_applied
+        };
+        self.sim_params == *params
+            && same(&self.surfaces.pinion, &surfaces.pinion)
+            && same(&self.surfaces.wheel, &surfaces.wheel)
     }
 }
 
@@ -226,12 +372,19 @@ impl PendingUpdate {
         let build = Arc::new(Build {
             plan,
             params: tp,
+            sim_params: params.clone(),
             geo: geo.clone(),
             surfaces: with_applied(surfaces, self),
             model,
             next: AtomicUsize::new(0),
             stop: AtomicBool::new(false),
-            results: Mutex::new(vec![None; n]),
+            slots: Mutex::new(Slots {
+                done: vec![false; n + 2 + FRICTION_CHUNKS],
+                positions: (0..n).map(|_| None).collect(),
+                wear: None,
+                tables: None,
+                friction: vec![None; FRICTION_CHUNKS],
+            }),
             ready: Condvar::new(),
         });
         let handle = if spawn {
@@ -251,19 +404,20 @@ impl PendingUpdate {
     }
 
     /// After internal step `steps` of the lag (`lag` internal steps in all, ending at
-    /// `apply_at`): solve on the calling thread the positions the worker has not claimed yet, up
-    /// to the quota of this step ([`quota`]).
+    /// `apply_at`): do on the calling thread the units the worker has not claimed yet, up to the
+    /// quota of this step ([`quota`]).
     pub fn progress(&self, steps: u64, lag: u64) {
         if let Some(job) = &self.job {
             let done = lag.saturating_sub(self.apply_at.saturating_sub(steps));
-            job.build
-                .claim_until(quota(job.build.plan.positions, done, lag));
+            job.build.claim_until(quota(job.build.units(), done, lag));
         }
     }
 
-    /// The tables of the update: the build's (the positions left solved here, waiting for the
-    /// worker's position in flight) or, if none was started, built here on the calling thread
-    /// (`parallel`: with rayon).
+    /// What the update applies: the build's parts (the units left done here, waiting for the
+    /// worker's unit in flight; moved out unless a saved state shares the build), with the wear
+    /// model and friction table only if `params` and `surfaces` (the simulation's at the apply
+    /// step, the snapshot applied) are those the build started from; or, if no build was
+    /// started, the tables built here on the calling thread (`parallel`: with rayon).
     pub fn finish(
         mut self,
         params: &Params,
@@ -271,12 +425,33 @@ impl PendingUpdate {
         surfaces: &Surfaces,
         model: Arc<LtcaModel>,
         parallel: bool,
-    ) -> Result<MeshTables, String> {
-        if let Some(job) = self.job.take() {
-            return job.build.tables();
+    ) -> Result<Prepared, String> {
+        if let Some(mut job) = self.job.take() {
+            let b = job.build.clone();
+            b.claim_until(b.units());
+            drop(b.wait_for(|s| s.done.iter().all(|&d| d)));
+            // every unit is claimed: the worker is done, so joining it does not wait for work
+            if let Some(h) = job.handle.take() {
+                let _ = h.join();
+            }
+            drop(job);
+            // the build is shared only with saved states (`fmi3GetFMUState`) then
+            let take = Arc::strong_count(&b) == 1;
+            let mut p = b.prepared(take)?;
+            if !b.matches(params, surfaces) {
+                p.wear = None;
+                p.friction = None;
+            }
+            return Ok(p);
         }
         let s = with_applied(surfaces, &self);
-        MeshTables::build_with_model(&self.table_params(params), geo, &s, model, parallel)
-            .map_err(|e| format!("surface update: {e}"))
+        let tables =
+            MeshTables::build_with_model(&self.table_params(params), geo, &s, model, parallel)
+                .map_err(|e| format!("surface update: {e}"))?;
+        Ok(Prepared {
+            tables,
+            wear: None,
+            friction: None,
+        })
     }
 }

@@ -491,7 +491,13 @@ impl WearModel {
 
     /// Rebuild the node constants after a surface update, keeping the latest-passage fields.
     pub fn rebuild(&mut self, p: &Params, geo: &PairGeometry, s: &Surfaces) {
-        let mut fresh = WearModel::new(p, geo, s);
+        self.adopt_constants(WearModel::new(p, geo, s));
+    }
+
+    /// [`WearModel::rebuild`] with the fresh model `WearModel::new(p, geo, s)` built beforehand
+    /// (off the step path, `crate::surface_update`): its constants, this model's latest-passage
+    /// fields and crossing count.
+    pub fn adopt_constants(&mut self, mut fresh: WearModel) {
         std::mem::swap(&mut fresh.pinion.stress, &mut self.pinion.stress);
         std::mem::swap(&mut fresh.pinion.sliding, &mut self.pinion.sliding);
         std::mem::swap(&mut fresh.pinion.coefficient, &mut self.pinion.coefficient);

@@ -7,7 +7,11 @@
 //!   (`update_lag` = 0, today's behaviour, pinned by tests/rig_regression.rs); its first update
 //!   applies exactly `update_lag`·steps_per_mesh steps after that crossing, with the tables the
 //!   lag-0 run built at the crossing (same applied wear);
-//! - a state serialized while an update is in flight and restored continues bit for bit.
+//! - a state serialized while an update is in flight and restored continues bit for bit;
+//! - the wear model and friction table the applying step swaps in (built off the step path) are
+//!   `WearModel::rebuild` and `FrictionTable::build` of the state at that step, bit for bit, also
+//!   when a tunable parameter changed during the lag (then they are rebuilt in that step).
+use gearwear::friction::FrictionTable;
 use gearwear::surface::Gear;
 use gearwear::{Params, Simulation};
 
@@ -128,4 +132,45 @@ fn state_restored_during_a_pending_update_continues_bit_for_bit() {
         assert_eq!(fingerprint(&b), fingerprint(&a));
     }
     assert!(b.surface_updates() >= 1);
+}
+
+/// The state's wear model and friction table equal their rebuild from its parameters, geometry,
+/// surfaces and tables.
+fn assert_derived_parts_are_the_rebuild(s: &Simulation, what: &str) {
+    let mut w = s.wear_model().clone();
+    w.rebuild(s.params(), s.geometry(), s.surfaces());
+    assert!(
+        w == *s.wear_model(),
+        "{what}: wear model differs from its rebuild"
+    );
+    let f = FrictionTable::build(s.params(), s.geometry(), s.tables());
+    assert!(
+        f == *s.friction_table(),
+        "{what}: friction table differs from its rebuild"
+    );
+}
+
+#[test]
+fn prepared_wear_model_and_friction_table_are_the_rebuild_at_the_apply_step() {
+    for threads in [0, 1] {
+        let mut s = Simulation::new(params(2, threads)).unwrap();
+        while s.surface_updates() < 2 {
+            s.run_steps(1).unwrap();
+            assert!(s.steps() < 2_000_000, "no surface update");
+        }
+        assert!(s.last_update_prepared(), "threads {threads}: not prepared");
+        assert_derived_parts_are_the_rebuild(&s, &format!("threads {threads}"));
+    }
+    // a tunable parameter changed during the lag: rebuilt in the applying step
+    let mut s = Simulation::new(params(2, 0)).unwrap();
+    while !s.surface_update_pending() {
+        s.run_steps(1).unwrap();
+    }
+    let t = s.params().oil_temperature;
+    s.set_tunable("oil_temperature", t + 5.0).unwrap();
+    while s.surface_update_pending() {
+        s.run_steps(1).unwrap();
+    }
+    assert!(!s.last_update_prepared());
+    assert_derived_parts_are_the_rebuild(&s, "oil temperature changed");
 }
