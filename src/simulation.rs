@@ -213,20 +213,40 @@ impl Simulation {
     }
 
     /// Install tables rebuilt for a restored state (`fmi::state_check`): each with the torque it
-    /// was built for by `MeshTables::build` from the stored parameters and surfaces.
+    /// was built for by `MeshTables::build` from the stored parameters and surfaces, and the
+    /// surface-independent LTCA model it was built with (kept for the next table builds).
     pub fn install_rebuilt_tables(
         &mut self,
-        drive: Option<(MeshTables, f64)>,
-        coast: Option<(MeshTables, f64)>,
+        drive: Option<(MeshTables, f64, Arc<LtcaModel>)>,
+        coast: Option<(MeshTables, f64, Arc<LtcaModel>)>,
     ) {
-        if let Some((t, torque)) = drive {
+        if let Some((t, torque, model)) = drive {
             self.tables = t;
             self.tables_torque = Some(torque);
+            self.ltca_model = Some(model);
         }
-        if let (Some((t, torque)), Some(c)) = (coast, self.coast.as_mut()) {
+        if let (Some((t, torque, model)), Some(c)) = (coast, self.coast.as_mut()) {
             c.tables = t;
             c.tables_torque = Some(torque);
+            c.model = Some(model);
         }
+    }
+
+    /// The drive and coast flanks' surface-independent LTCA models built so far, each with the
+    /// parameters it is for (a restore reuses them for a state with the same parameters).
+    #[allow(clippy::type_complexity)]
+    pub fn ltca_models(
+        &self,
+    ) -> (
+        Option<(&Params, Arc<LtcaModel>)>,
+        Option<(&Params, Arc<LtcaModel>)>,
+    ) {
+        (
+            self.ltca_model.clone().map(|m| (&self.params, m)),
+            self.coast
+                .as_ref()
+                .and_then(|c| c.model.clone().map(|m| (&c.params, m))),
+        )
     }
 
     /// Replace the tables marked as the plain rebuild for the design torque (see

@@ -810,7 +810,14 @@ impl Instance {
             ));
         }
         let rebuilt = match value.get_mut("state") {
-            Some(state) => super::state_check::check_snapshot_rebuilt(state)?,
+            Some(state) => {
+                // the instance's LTCA models, where the state's parameters are theirs
+                let models = self.sim.as_ref().map_or_else(Default::default, |s| {
+                    let (drive, coast) = s.ltca_models();
+                    super::state_check::Models { drive, coast }
+                });
+                super::state_check::check_snapshot_rebuilt(state, &models)?
+            }
             None => Default::default(),
         };
         let mut env: Envelope = serde_json::from_value(value)

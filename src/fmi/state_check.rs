@@ -17,11 +17,13 @@ use crate::drivetrain::{Flanges, Shafts, coast_params};
 use crate::dynamics::{Newmark, State, Structure};
 use crate::excitation::MeshTables;
 use crate::geometry::PairGeometry;
+use crate::ltca::LtcaModel;
 use crate::params::Params;
 use crate::simulation::internal_dt;
 use crate::surface::Surfaces;
 use crate::wear::WearModel;
 use serde_json::Value;
+use std::sync::Arc;
 
 /// Largest magnitude accepted for any number in a state (far above any physical value in SI).
 const MAX_ABS: f64 = 1e100;
@@ -53,6 +55,13 @@ fn check_numbers(v: &Value, path: &mut String) -> Result<(), String> {
         }
         Value::Array(a) => {
             for (i, e) in a.iter().enumerate() {
+                // numbers inline (the bulk of a state): the path is written only for an error
+                if let Value::Number(n) = e {
+                    let x = n.as_f64().unwrap_or(f64::INFINITY);
+                    if x.is_finite() && x.abs() <= MAX_ABS {
+                        continue;
+                    }
+                }
                 let l = path.len();
                 path.push_str(&format!("[{i}]"));
                 check_numbers(e, path)?;
@@ -73,9 +82,31 @@ fn check_numbers(v: &Value, path: &mut String) -> Result<(), String> {
     Ok(())
 }
 
+/// A field's path in a state, written out only for an error message.
+#[derive(Clone, Copy)]
+enum Path<'a> {
+    Root(&'a str),
+    Key(&'a Path<'a>, &'a str),
+    Index(&'a Path<'a>, usize),
+}
+
+impl std::fmt::Display for Path<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Path::Root(r) => f.write_str(r),
+            Path::Key(p, k) => write!(f, "{p}.{k}"),
+            Path::Index(p, i) => write!(f, "{p}[{i}]"),
+        }
+    }
+}
+
 /// Same shape as the reference: same object keys, same array lengths, same kinds of leaves
 /// (null and a number match each other: a NaN is written as null).
 fn same_shape(reference: &Value, v: &Value, path: &str) -> Result<(), String> {
+    shape_at(reference, v, &Path::Root(path))
+}
+
+fn shape_at(reference: &Value, v: &Value, path: &Path) -> Result<(), String> {
     match (reference, v) {
         (Value::Object(r), Value::Object(o)) => {
             for k in r.keys() {
@@ -87,19 +118,19 @@ fn same_shape(reference: &Value, v: &Value, path: &str) -> Result<(), String> {
                 let Some(re) = r.get(k) else {
                     return Err(err(&format!("{path}.{k}"), "is not part of the state"));
                 };
-                same_shape(re, e, &format!("{path}.{k}"))?;
+                shape_at(re, e, &Path::Key(path, k))?;
             }
             Ok(())
         }
         (Value::Array(r), Value::Array(a)) => {
             if r.len() != a.len() {
                 return Err(err(
-                    path,
+                    &path.to_string(),
                     format!("has {} entries, the parameters give {}", a.len(), r.len()),
                 ));
             }
             for (i, (re, e)) in r.iter().zip(a).enumerate() {
-                same_shape(re, e, &format!("{path}[{i}]"))?;
+                shape_at(re, e, &Path::Index(path, i))?;
             }
             Ok(())
         }
@@ -107,7 +138,7 @@ fn same_shape(reference: &Value, v: &Value, path: &str) -> Result<(), String> {
         (Value::Bool(_), Value::Bool(_)) | (Value::String(_), Value::String(_)) => Ok(()),
         // an Option that is None in the reference: nothing to compare here
         (Value::Null, _) => Ok(()),
-        _ => Err(err(path, "has the wrong type")),
+        _ => Err(err(&path.to_string(), "has the wrong type")),
     }
 }
 
@@ -218,9 +249,8 @@ fn check_surfaces(v: &Value, path: &str, reference: &Surfaces) -> Result<(), Str
 }
 
 /// Wear model: the node layout and the crossing schedule (indices) equal the rebuilt ones.
-fn check_wear(v: &Value, path: &str, reference: &WearModel) -> Result<(), String> {
-    let r = to_json(reference);
-    same_shape(&r, v, path)?;
+fn check_wear(v: &Value, path: &str, r: &Value) -> Result<(), String> {
+    same_shape(r, v, path)?;
     for k in [
         "schedule",
         "g0",
@@ -382,16 +412,20 @@ fn build_tables(p: &Params, t: f64, geo: &PairGeometry, s: &Surfaces) -> Result<
         .map_err(|e| format!("cannot rebuild the LTCA tables of the FMU state: {e}"))
 }
 
-/// Rebuild a table given as `{REBUILD: torque}` (after the surfaces were validated): the tables
-/// and their torque. The JSON gets an empty placeholder table (the caller installs the rebuilt
-/// tables after deserializing, see [`RebuiltTables`]; no round trip of the tables through JSON).
+/// Rebuild a table given as `{REBUILD: torque}` (after the surfaces were validated): the tables,
+/// their torque and the surface-independent LTCA model they were built with (`model`, if given:
+/// one for the same parameters, e.g. the instance's; built here otherwise). `parallel`: the
+/// positions solved with rayon (`threads` = 1), else on the calling thread. The JSON gets an
+/// empty placeholder table (the caller installs the rebuilt tables after deserializing, see
+/// [`RebuiltTables`]; no round trip of the tables through JSON).
 fn expand_tables(
     v: &mut Value,
     path: &str,
     p: &Params,
     geo: &PairGeometry,
     s: &Surfaces,
-) -> Result<Option<(MeshTables, f64)>, String> {
+    model: Option<Arc<LtcaModel>>,
+) -> Result<Option<Rebuilt>, String> {
     let Some(t) = v.get(REBUILD) else {
         return Ok(None);
     };
@@ -405,33 +439,66 @@ fn expand_tables(
     }
     let mut tp = p.clone();
     tp.input_torque = t;
-    let tables = MeshTables::build(&tp, geo, s)
+    // the same tables bit for bit with a shared model ([`LtcaModel`] is surface-independent)
+    let model = model.unwrap_or_else(|| Arc::new(LtcaModel::new(&tp, geo)));
+    let tables = MeshTables::build_with_model(&tp, geo, s, model.clone(), p.threads == 1)
         .map_err(|e| format!("cannot rebuild the LTCA tables of the FMU state: {e}"))?;
     *v = to_json(&MeshTables::default());
-    Ok(Some((tables, t)))
+    Ok(Some(Rebuilt {
+        tables,
+        torque: t,
+        model,
+    }))
 }
 
-/// Tables rebuilt while validating a compact state (drive flanks, coast flanks), each with the
-/// torque it was built for; [`RebuiltTables::install`] puts them into the deserialized simulation.
+/// A table rebuilt while validating a compact state, the torque it was built for and the LTCA
+/// model it was built with.
+pub struct Rebuilt {
+    pub tables: MeshTables,
+    pub torque: f64,
+    pub model: Arc<LtcaModel>,
+}
+
+/// Tables rebuilt while validating a compact state (drive flanks, coast flanks);
+/// [`RebuiltTables::install`] puts them into the deserialized simulation.
 #[derive(Default)]
 pub struct RebuiltTables {
-    pub drive: Option<(MeshTables, f64)>,
-    pub coast: Option<(MeshTables, f64)>,
+    pub drive: Option<Rebuilt>,
+    pub coast: Option<Rebuilt>,
 }
 
 impl RebuiltTables {
-    /// Put the rebuilt tables into the simulation deserialized from the validated JSON (whose
-    /// tables are placeholders where a table was rebuilt).
+    /// Put the rebuilt tables (and their LTCA models, so that the next surface update need not
+    /// build them) into the simulation deserialized from the validated JSON (whose tables are
+    /// placeholders where a table was rebuilt).
     pub fn install(self, sim: &mut crate::simulation::Simulation) {
-        sim.install_rebuilt_tables(self.drive, self.coast);
+        let parts = |r: Option<Rebuilt>| r.map(|r| (r.tables, r.torque, r.model));
+        sim.install_rebuilt_tables(parts(self.drive), parts(self.coast));
     }
+}
+
+/// LTCA models a restore may reuse instead of building them (an instance's current ones), each
+/// with the parameters it was built for: used where those equal the state's (`input_torque`
+/// aside, which [`LtcaModel::new`] does not read).
+#[derive(Default)]
+pub struct Models<'a> {
+    pub drive: Option<(&'a Params, Arc<LtcaModel>)>,
+    pub coast: Option<(&'a Params, Arc<LtcaModel>)>,
+}
+
+/// `m`'s model if its parameters are `p` (up to `input_torque`).
+fn reuse(m: &Option<(&Params, Arc<LtcaModel>)>, p: &Params) -> Option<Arc<LtcaModel>> {
+    let (mp, model) = m.as_ref()?;
+    let mut a = (*mp).clone();
+    a.input_torque = p.input_torque;
+    (a == *p).then(|| model.clone())
 }
 
 /// The key of the simulation's mark of plain-rebuild tables (never serialized; a state carrying it
 /// has it removed: only tables rebuilt here are marked, by [`RebuiltTables::install`]).
 const TABLES_TORQUE: &str = "tables_torque";
 
-fn check_sim(s: &mut Value) -> Result<RebuiltTables, String> {
+fn check_sim(s: &mut Value, models: &Models) -> Result<RebuiltTables, String> {
     let mut rebuilt = RebuiltTables::default();
     let path = "state.sim";
     if !s.is_object() {
@@ -461,15 +528,13 @@ fn check_sim(s: &mut Value) -> Result<RebuiltTables, String> {
     let surfaces = Surfaces::new(&sp_built, &geo).map_err(|e| err("state.sim.params", e))?;
     check_surfaces(get(s, path, "surfaces")?, "state.sim.surfaces", &surfaces)?;
     let stored = stored_surfaces(get(s, path, "surfaces")?, "state.sim.surfaces")?;
-    expand_wear(
-        &mut s["wear"],
-        &to_json(&WearModel::new(&sp, &geo, &stored)),
-    );
-    check_wear(
-        get(s, path, "wear")?,
-        "state.sim.wear",
-        &WearModel::new(&sp, &geo, &surfaces),
-    )?;
+    // one wear model for both: its node layout and crossing schedule (what `check_wear`
+    // compares) depend on the parameters, the geometry and the grid coordinates only, and the
+    // stored grid coordinates equal the rebuilt ones (`check_surfaces`); the applied wear the
+    // stored surfaces add enters the node constants only
+    let wear_ref = to_json(&WearModel::new(&sp, &geo, &stored));
+    expand_wear(&mut s["wear"], &wear_ref);
+    check_wear(get(s, path, "wear")?, "state.sim.wear", &wear_ref)?;
     let pairs = if s["tables"].get(REBUILD).is_some() {
         geo.pair_slots()
     } else {
@@ -566,14 +631,13 @@ fn check_sim(s: &mut Value) -> Result<RebuiltTables, String> {
             &cs,
         )?;
         let cstored = stored_surfaces(get(&coast, cpath, "surfaces")?, "state.sim.coast.surfaces")?;
-        expand_wear(
-            &mut coast["wear"],
-            &to_json(&WearModel::new(&cp, &geo, &cstored)),
-        );
+        // one wear model for both (see the drive flanks)
+        let cwear_ref = to_json(&WearModel::new(&cp, &geo, &cstored));
+        expand_wear(&mut coast["wear"], &cwear_ref);
         check_wear(
             get(&coast, cpath, "wear")?,
             "state.sim.coast.wear",
-            &WearModel::new(&cp, &geo, &cs),
+            &cwear_ref,
         )?;
         rebuilt.coast = expand_tables(
             &mut coast["tables"],
@@ -581,6 +645,7 @@ fn check_sim(s: &mut Value) -> Result<RebuiltTables, String> {
             &cp,
             &geo,
             &cstored,
+            reuse(&models.coast, &cp),
         )?;
         let cpairs = if rebuilt.coast.is_some() {
             geo.pair_slots()
@@ -597,14 +662,21 @@ fn check_sim(s: &mut Value) -> Result<RebuiltTables, String> {
             len_is(&coast, cpath, k, cm)?;
         }
         coast["friction"] = match &rebuilt.coast {
-            Some((t, _)) => friction_table(t, &cp, &geo),
+            Some(r) => friction_table(&r.tables, &cp, &geo),
             None => friction_of(&coast["tables"], &cp, &geo)?,
         };
         s["coast"] = coast;
     }
-    rebuilt.drive = expand_tables(&mut s["tables"], "state.sim.tables", &sp, &geo, &stored)?;
+    rebuilt.drive = expand_tables(
+        &mut s["tables"],
+        "state.sim.tables",
+        &sp,
+        &geo,
+        &stored,
+        reuse(&models.drive, &sp),
+    )?;
     s["friction"] = match &rebuilt.drive {
-        Some((t, _)) => friction_table(t, &sp, &geo),
+        Some(r) => friction_table(&r.tables, &sp, &geo),
         None => friction_of(&s["tables"], &sp, &geo)?,
     };
     Ok(rebuilt)
@@ -618,9 +690,22 @@ fn friction_of(tables: &Value, p: &Params, geo: &PairGeometry) -> Result<Value, 
     Ok(friction_table(&t, p, geo))
 }
 
-/// The friction-loss table of LTCA tables `t`, as JSON.
+/// The friction-loss table of LTCA tables `t`, as JSON (`threads` = 1: its two halves of
+/// positions in parallel, rayon; the same table bit for bit, every position is computed on its own).
 fn friction_table(t: &MeshTables, p: &Params, geo: &PairGeometry) -> Value {
-    to_json(&crate::friction::FrictionTable::build(p, geo, t))
+    use crate::friction::FrictionTable;
+    let n = t.positions;
+    let g = if p.threads == 1 {
+        let (mut a, b) = rayon::join(
+            || FrictionTable::rows(p, geo, t, 0..n / 2),
+            || FrictionTable::rows(p, geo, t, n / 2..n),
+        );
+        a.extend_from_slice(&b);
+        a
+    } else {
+        FrictionTable::rows(p, geo, t, 0..n)
+    };
+    to_json(&FrictionTable::from_rows(p, geo, t, g))
 }
 
 /// Drop from a simulation's JSON what `check_snapshot` rebuilds bit-identically (see the module
@@ -675,19 +760,20 @@ pub fn compact(state: &mut Value, torques: (Option<f64>, Option<f64>)) -> Result
 /// Validate the JSON of a state envelope's `state` (a `Snapshot`) before deserializing it, putting
 /// back the parts `compact` dropped (the rebuilt tables as JSON).
 pub fn check_snapshot(state: &mut Value) -> Result<(), String> {
-    let rebuilt = check_snapshot_rebuilt(state)?;
-    if let Some((t, _)) = rebuilt.drive {
-        state["sim"]["tables"] = to_json(&t);
+    let rebuilt = check_snapshot_rebuilt(state, &Models::default())?;
+    if let Some(r) = rebuilt.drive {
+        state["sim"]["tables"] = to_json(&r.tables);
     }
-    if let Some((t, _)) = rebuilt.coast {
-        state["sim"]["coast"]["tables"] = to_json(&t);
+    if let Some(r) = rebuilt.coast {
+        state["sim"]["coast"]["tables"] = to_json(&r.tables);
     }
     Ok(())
 }
 
 /// [`check_snapshot`] with the rebuilt tables returned instead of written into the JSON (their
-/// places hold placeholders): deserialize the state, then [`RebuiltTables::install`].
-pub fn check_snapshot_rebuilt(state: &mut Value) -> Result<RebuiltTables, String> {
+/// places hold placeholders): deserialize the state, then [`RebuiltTables::install`]. `models`:
+/// LTCA models to reuse for the rebuild where their parameters are the state's.
+pub fn check_snapshot_rebuilt(state: &mut Value, models: &Models) -> Result<RebuiltTables, String> {
     if !state.is_object() {
         return Err(err("state", "must be an object"));
     }
@@ -710,5 +796,5 @@ pub fn check_snapshot_rebuilt(state: &mut Value) -> Result<RebuiltTables, String
         }
         return Ok(RebuiltTables::default());
     }
-    check_sim(sim)
+    check_sim(sim, models)
 }
