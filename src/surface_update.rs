@@ -54,6 +54,9 @@ pub struct PendingUpdate {
 /// LTCA solves for yuan2025).
 const FRICTION_CHUNKS: usize = 4;
 
+/// The unit that builds the wear model (first: with a worker thread, the worker's own).
+const WEAR_UNIT: usize = 0;
+
 /// What the step that applies an update swaps in, prepared off the step path from the snapshot:
 /// the tables, and — when the parameters and the flank grids at the apply step are those the
 /// job was started with (`Prepared::wear`/`friction` None otherwise) — the fresh wear model of
@@ -75,9 +78,10 @@ struct Slots {
 }
 
 /// The build of everything an update applies, in units claimed in order from a shared counter:
-/// the N positions of the tables (each solved on its own), then the wear model of the updated
-/// surfaces, the assembly of the tables (waits for the positions), and the friction-loss table
-/// in `FRICTION_CHUNKS` chunks of positions (each waits for the assembly). Whoever claims a unit
+/// the wear model of the updated surfaces (unit 0; the worker's own when there is one), the N
+/// positions of the tables (units 1..=N, each solved on its own), the assembly of the tables
+/// (waits for the positions), and the friction-loss table in `FRICTION_CHUNKS` chunks of
+/// positions (each waits for the assembly). Whoever claims a unit
 /// (the step path or the worker thread) does it; the results are the same bit for bit whoever
 /// did which.
 struct Build {
@@ -138,17 +142,17 @@ impl Build {
     /// Do unit `i` (see [`Build`]) and store its result.
     fn run_unit(&self, i: usize) {
         let n = self.plan.positions;
-        if i < n {
-            let r = self.solve(i);
-            self.lock().positions[i] = Some(r);
-        } else if i == n {
+        if i == WEAR_UNIT {
             let w = caught("wear model", || {
                 Ok(WearModel::new(&self.sim_params, &self.geo, &self.surfaces))
             });
             self.lock().wear = Some(w);
+        } else if i <= n {
+            let r = self.solve(i - 1);
+            self.lock().positions[i - 1] = Some(r);
         } else if i == n + 1 {
             let per: Result<Vec<PositionTable>, String> = {
-                let mut g = self.wait_for(|s| s.done[..n].iter().all(|&d| d));
+                let mut g = self.wait_for(|s| s.done[1..=n].iter().all(|&d| d));
                 g.positions
                     .iter_mut()
                     .map(|r| r.take().expect("solved"))
@@ -388,15 +392,22 @@ impl PendingUpdate {
             ready: Condvar::new(),
         });
         let handle = if spawn {
+            // the worker does the wear model (the largest unit) before claiming from the
+            // counter, so the step path never has to (it waits for it at most, at the apply step)
+            build.next.store(WEAR_UNIT + 1, Ordering::SeqCst);
             let b = build.clone();
-            std::thread::Builder::new()
+            let h = std::thread::Builder::new()
                 .name("gearwear-surface-update".into())
-                .spawn(
-                    move || {
-                        while !b.stop.load(Ordering::SeqCst) && b.claim_one() {}
-                    },
-                )
-                .ok()
+                .spawn(move || {
+                    b.run_unit(WEAR_UNIT);
+                    while !b.stop.load(Ordering::SeqCst) && b.claim_one() {}
+                })
+                .ok();
+            if h.is_none() {
+                // no thread: the step path claims every unit
+                build.next.store(0, Ordering::SeqCst);
+            }
+            h
         } else {
             None
         };
