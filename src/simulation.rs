@@ -485,13 +485,14 @@ impl Simulation {
         let mut cps = cp.clone();
         cps.mesh_misalignment_input = self.tables_misalignment_input;
         let surfaces = Surfaces::new(&cps, &self.geo)?;
-        let model = Arc::new(LtcaModel::new(&cp, &self.geo));
-        let tp = self.table_params(&cp);
-        let tables = MeshTables::build_with_model(
-            &tp,
+        let mut model = None;
+        let torque = self.design_torque;
+        let tables = flank_tables(
+            &cp,
+            torque,
             &self.geo,
             &surfaces,
-            model.clone(),
+            &mut model,
             self.params.threads == 1,
         )
         .map_err(|e| SimError(format!("coast flank LTCA: {e}")))?;
@@ -509,8 +510,8 @@ impl Simulation {
             lengths: vec![0.0; m],
             lengths_next: vec![0.0; m],
             unloaded: false,
-            model: Some(model),
-            tables_torque: Some(tp.input_torque),
+            model,
+            tables_torque: Some(torque),
         }));
         self.refresh_coast_loads();
         Ok(())
@@ -1245,19 +1246,13 @@ impl Simulation {
         let tp = self.design_torque;
         if let Some(c) = self.coast.as_mut() {
             c.surfaces.apply_wear();
-            let mut p = c.params.clone();
-            p.input_torque = tp;
-            let geo = &self.geo;
-            let model = c
-                .model
-                .get_or_insert_with(|| Arc::new(LtcaModel::new(&c.params, geo)))
-                .clone();
             c.tables_torque = None;
-            c.tables = MeshTables::build_with_model(
-                &p,
+            c.tables = flank_tables(
+                &c.params,
+                tp,
                 &self.geo,
                 &c.surfaces,
-                model,
+                &mut c.model,
                 self.params.threads == 1,
             )
             .map_err(|e| SimError(format!("coast surface update: {e}")))?;
@@ -1353,17 +1348,17 @@ impl Simulation {
     pub fn surface_update(&mut self) -> Result<(), SimError> {
         self.surfaces.apply_wear();
         self.tables_torque = None;
-        let tp = self.table_params(&self.params);
-        let model = self.drive_model();
-        self.tables = MeshTables::build_with_model(
-            &tp,
+        let tp = self.design_torque;
+        self.tables = flank_tables(
+            &self.params,
+            tp,
             &self.geo,
             &self.surfaces,
-            model,
+            &mut self.ltca_model,
             self.params.threads == 1,
         )
         .map_err(|e| SimError(format!("surface update: {e}")))?;
-        self.tables_torque = Some(tp.input_torque);
+        self.tables_torque = Some(tp);
         self.finish_surface_update();
         Ok(())
     }
@@ -1839,6 +1834,25 @@ impl Simulation {
             Gear::Wheel => &self.wear.wheel,
         }
     }
+}
+
+/// The LTCA tables of a flank (drive or coast) with parameters `p` at |torque| `torque` on
+/// `surfaces`, with the flank's surface-independent model (`model`, built from `p` on first
+/// use); `parallel`: positions solved with rayon (`threads` = 1).
+fn flank_tables(
+    p: &Params,
+    torque: f64,
+    geo: &PairGeometry,
+    surfaces: &Surfaces,
+    model: &mut Option<Arc<LtcaModel>>,
+    parallel: bool,
+) -> Result<MeshTables, crate::ltca::LtcaError> {
+    let model = model
+        .get_or_insert_with(|| Arc::new(LtcaModel::new(p, geo)))
+        .clone();
+    let mut tp = p.clone();
+    tp.input_torque = torque;
+    MeshTables::build_with_model(&tp, geo, surfaces, model, parallel)
 }
 
 /// Coast mesh term at drive phase φ and load level p (> 0) of the coast flanks, if they exist
