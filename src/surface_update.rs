@@ -250,8 +250,11 @@ impl Build {
 
     /// True if the wear model and friction table prepared from the build's inputs are those of
     /// the simulation's parameters `params` and surfaces `surfaces` (the snapshot applied): the
-    /// same parameters and flank grids (only the live wear differs, which neither reads).
+    /// same parameters up to `input_speed` (which neither reads; `input_torque` scales the tip
+    /// edge zones) and the same flank grids (only the live wear differs, which neither reads).
     fn matches(&self, params: &Params, surfaces: &Surfaces) -> bool {
+        let mut p = params.clone();
+        p.input_speed = self.sim_params.input_speed;
         let same = |a: &crate::surface::FlankGrid, b: &crate::surface::FlankGrid| {
             a.roll == b.roll
                 && a.face == b.face
@@ -260,7 +263,7 @@ impl Build {
                 && a.arc == b.arc
                 && a.arc_wear_applied == b.arc_wear_applied
         };
-        self.sim_params == *params
+        self.sim_params == p
             && same(&self.surfaces.pinion, &surfaces.pinion)
             && same(&self.surfaces.wheel, &surfaces.wheel)
     }

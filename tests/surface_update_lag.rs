@@ -161,6 +161,22 @@ fn prepared_wear_model_and_friction_table_are_the_rebuild_at_the_apply_step() {
         assert!(s.last_update_prepared(), "threads {threads}: not prepared");
         assert_derived_parts_are_the_rebuild(&s, &format!("threads {threads}"));
     }
+    // the input speed changed during the lag (neither the wear model nor the friction table
+    // reads it): still prepared, and still the rebuild
+    let mut s = Simulation::new(params(2, 0)).unwrap();
+    while !s.surface_update_pending() {
+        s.run_steps(1).unwrap();
+    }
+    let w = s.params().input_speed;
+    s.set_input_speed(0.9 * w).unwrap();
+    while s.surface_update_pending() {
+        s.run_steps(1).unwrap();
+    }
+    assert!(
+        s.last_update_prepared(),
+        "input speed changed: not prepared"
+    );
+    assert_derived_parts_are_the_rebuild(&s, "input speed changed");
     // a tunable parameter changed during the lag: rebuilt in the applying step
     let mut s = Simulation::new(params(2, 0)).unwrap();
     while !s.surface_update_pending() {
