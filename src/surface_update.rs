@@ -3,20 +3,21 @@
 //!
 //! When the live wear reaches the update threshold at internal step N and `wear.update_lag` = L
 //! mesh periods is > 0, the live wear of both gears at step N is taken as the new applied wear
-//! (a snapshot) and the tables of the surfaces with that applied wear are built position by
-//! position over the lag: after the k-th of the lag's L·steps_per_mesh internal steps the step path
-//! makes sure that ⌈N_pos·k/(L·steps_per_mesh)⌉ positions are claimed, solving those nobody has
-//! claimed yet; with `threads` = 1 a worker thread claims positions ahead of it (one thread, so
-//! that the step path keeps a core). A step thus solves at most ⌈N_pos/(L·steps_per_mesh)⌉
-//! positions, threads or not, and waits at most for the worker's position in flight.
-//! Steps N+1 … N+L·steps_per_mesh keep the old tables and node constants; after step
-//! N + L·steps_per_mesh the snapshot becomes the applied wear, the new tables and node constants
-//! apply (exactly what an update at that step does, with the wear of step N). The wear
-//! accumulated meanwhile stays live wear. Threshold crossings during the lag start no second
-//! update. The result depends only on the step count, never on thread timing: the build's input
-//! is fixed at step N, the step it applies at is fixed at step N, every position is solved
-//! independently (the same values whoever solves it), and a late worker is waited for.
-//! L = 0 is the update on the step path at step N.
+//! (a snapshot) and everything the update applies is prepared from the surfaces with that applied
+//! wear over the lag, in units ([`Build`]): the wear model, the tables' positions, their assembly
+//! and the friction-loss table in chunks. After the k-th of the lag's L·steps_per_mesh internal
+//! steps the step path makes sure that ⌈N_units·k/(L·steps_per_mesh)⌉ units are claimed, doing
+//! those nobody has claimed yet; with `threads` = 1 a worker thread builds the wear model and
+//! claims units ahead of it (one thread, so that the step path keeps a core). A step thus does at
+//! most ⌈N_units/(L·steps_per_mesh)⌉ units, threads or not, and waits at most for the worker's
+//! unit in flight. Steps N+1 … N+L·steps_per_mesh keep the old tables and node constants; after
+//! step N + L·steps_per_mesh the snapshot becomes the applied wear and the prepared tables, node
+//! constants and friction table are swapped in (exactly what an update at that step does, with
+//! the wear of step N: Eq. 16's rebuild from the same inputs). The wear accumulated meanwhile
+//! stays live wear. Threshold crossings during the lag start no second update. The result depends
+//! only on the step count, never on thread timing: the job's input is fixed at step N, the step it
+//! applies at is fixed at step N, every unit is computed independently (the same values whoever
+//! does it), and a late worker is waited for. L = 0 is the update on the step path at step N.
 
 use crate::excitation::{MeshTables, PositionTable, TablePlan};
 use crate::friction::FrictionTable;
