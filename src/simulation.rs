@@ -179,6 +179,10 @@ pub struct Simulation {
     /// mesh_misalignment_tolerance of the current input).
     #[serde(default)]
     tables_misalignment_input: f64,
+    /// True if the last lagged update applied a wear model and friction table prepared off the
+    /// step path (a diagnostic; false after a restore).
+    #[serde(skip)]
+    last_update_prepared: bool,
 }
 
 impl Simulation {
@@ -209,20 +213,40 @@ impl Simulation {
     }
 
     /// Install tables rebuilt for a restored state (`fmi::state_check`): each with the torque it
-    /// was built for by `MeshTables::build` from the stored parameters and surfaces.
+    /// was built for by `MeshTables::build` from the stored parameters and surfaces, and the
+    /// surface-independent LTCA model it was built with (kept for the next table builds).
     pub fn install_rebuilt_tables(
         &mut self,
-        drive: Option<(MeshTables, f64)>,
-        coast: Option<(MeshTables, f64)>,
+        drive: Option<(MeshTables, f64, Arc<LtcaModel>)>,
+        coast: Option<(MeshTables, f64, Arc<LtcaModel>)>,
     ) {
-        if let Some((t, torque)) = drive {
+        if let Some((t, torque, model)) = drive {
             self.tables = t;
             self.tables_torque = Some(torque);
+            self.ltca_model = Some(model);
         }
-        if let (Some((t, torque)), Some(c)) = (coast, self.coast.as_mut()) {
+        if let (Some((t, torque, model)), Some(c)) = (coast, self.coast.as_mut()) {
             c.tables = t;
             c.tables_torque = Some(torque);
+            c.model = Some(model);
         }
+    }
+
+    /// The drive and coast flanks' surface-independent LTCA models built so far, each with the
+    /// parameters it is for (a restore reuses them for a state with the same parameters).
+    #[allow(clippy::type_complexity)]
+    pub fn ltca_models(
+        &self,
+    ) -> (
+        Option<(&Params, Arc<LtcaModel>)>,
+        Option<(&Params, Arc<LtcaModel>)>,
+    ) {
+        (
+            self.ltca_model.clone().map(|m| (&self.params, m)),
+            self.coast
+                .as_ref()
+                .and_then(|c| c.model.clone().map(|m| (&c.params, m))),
+        )
     }
 
     /// Replace the tables marked as the plain rebuild for the design torque (see
@@ -316,6 +340,7 @@ impl Simulation {
             tables_torque: None,
             friction,
             tables_misalignment_input,
+            last_update_prepared: false,
         };
         sim.update_mesh_damping();
         sim.reset_to_static_equilibrium()?;
@@ -460,13 +485,14 @@ impl Simulation {
         let mut cps = cp.clone();
         cps.mesh_misalignment_input = self.tables_misalignment_input;
         let surfaces = Surfaces::new(&cps, &self.geo)?;
-        let model = Arc::new(LtcaModel::new(&cp, &self.geo));
-        let tp = self.table_params(&cp);
-        let tables = MeshTables::build_with_model(
-            &tp,
+        let mut model = None;
+        let torque = self.design_torque;
+        let tables = flank_tables(
+            &cp,
+            torque,
             &self.geo,
             &surfaces,
-            model.clone(),
+            &mut model,
             self.params.threads == 1,
         )
         .map_err(|e| SimError(format!("coast flank LTCA: {e}")))?;
@@ -484,8 +510,8 @@ impl Simulation {
             lengths: vec![0.0; m],
             lengths_next: vec![0.0; m],
             unloaded: false,
-            model: Some(model),
-            tables_torque: Some(tp.input_torque),
+            model,
+            tables_torque: Some(torque),
         }));
         self.refresh_coast_loads();
         Ok(())
@@ -1220,19 +1246,13 @@ impl Simulation {
         let tp = self.design_torque;
         if let Some(c) = self.coast.as_mut() {
             c.surfaces.apply_wear();
-            let mut p = c.params.clone();
-            p.input_torque = tp;
-            let geo = &self.geo;
-            let model = c
-                .model
-                .get_or_insert_with(|| Arc::new(LtcaModel::new(&c.params, geo)))
-                .clone();
             c.tables_torque = None;
-            c.tables = MeshTables::build_with_model(
-                &p,
+            c.tables = flank_tables(
+                &c.params,
+                tp,
                 &self.geo,
                 &c.surfaces,
-                model,
+                &mut c.model,
                 self.params.threads == 1,
             )
             .map_err(|e| SimError(format!("coast surface update: {e}")))?;
@@ -1328,17 +1348,17 @@ impl Simulation {
     pub fn surface_update(&mut self) -> Result<(), SimError> {
         self.surfaces.apply_wear();
         self.tables_torque = None;
-        let tp = self.table_params(&self.params);
-        let model = self.drive_model();
-        self.tables = MeshTables::build_with_model(
-            &tp,
+        let tp = self.design_torque;
+        self.tables = flank_tables(
+            &self.params,
+            tp,
             &self.geo,
             &self.surfaces,
-            model,
+            &mut self.ltca_model,
             self.params.threads == 1,
         )
         .map_err(|e| SimError(format!("surface update: {e}")))?;
-        self.tables_torque = Some(tp.input_torque);
+        self.tables_torque = Some(tp);
         self.finish_surface_update();
         Ok(())
     }
@@ -1347,6 +1367,11 @@ impl Simulation {
     fn finish_surface_update(&mut self) {
         self.wear.rebuild(&self.params, &self.geo, &self.surfaces);
         self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
+        self.finish_loads_and_count();
+    }
+
+    /// After new tables, node constants and friction table: mesh damping, point loads, count.
+    fn finish_loads_and_count(&mut self) {
         self.c_mesh_force = f64::NAN;
         self.update_mesh_damping();
         self.refresh_loads();
@@ -1425,7 +1450,7 @@ impl Simulation {
                 grid.arc_wear_applied.copy_from_slice(snap);
             }
         }
-        self.tables = u
+        let prepared = u
             .finish(
                 &self.params,
                 &self.geo,
@@ -1434,9 +1459,30 @@ impl Simulation {
                 self.params.threads == 1,
             )
             .map_err(SimError)?;
+        self.tables = prepared.tables;
         self.tables_torque = Some(torque);
-        self.finish_surface_update();
+        match (prepared.wear, prepared.friction) {
+            // built off the step path from the same parameters and surfaces
+            (Some(w), Some(f)) => {
+                self.wear.adopt_constants(w);
+                self.friction = f;
+                self.last_update_prepared = true;
+            }
+            _ => {
+                self.last_update_prepared = false;
+                self.wear.rebuild(&self.params, &self.geo, &self.surfaces);
+                self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
+            }
+        }
+        self.finish_loads_and_count();
         Ok(())
+    }
+
+    /// True if the last lagged surface update applied the wear model and friction table prepared
+    /// off the step path (false if they were rebuilt in the applying step because a parameter or
+    /// the flank grids changed during the lag).
+    pub fn last_update_prepared(&self) -> bool {
+        self.last_update_prepared
     }
 
     /// True while a lagged surface update is in flight.
@@ -1788,6 +1834,25 @@ impl Simulation {
             Gear::Wheel => &self.wear.wheel,
         }
     }
+}
+
+/// The LTCA tables of a flank (drive or coast) with parameters `p` at |torque| `torque` on
+/// `surfaces`, with the flank's surface-independent model (`model`, built from `p` on first
+/// use); `parallel`: positions solved with rayon (`threads` = 1).
+fn flank_tables(
+    p: &Params,
+    torque: f64,
+    geo: &PairGeometry,
+    surfaces: &Surfaces,
+    model: &mut Option<Arc<LtcaModel>>,
+    parallel: bool,
+) -> Result<MeshTables, crate::ltca::LtcaError> {
+    let model = model
+        .get_or_insert_with(|| Arc::new(LtcaModel::new(p, geo)))
+        .clone();
+    let mut tp = p.clone();
+    tp.input_torque = torque;
+    MeshTables::build_with_model(&tp, geo, surfaces, model, parallel)
 }
 
 /// Coast mesh term at drive phase φ and load level p (> 0) of the coast flanks, if they exist
