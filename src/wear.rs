@@ -27,7 +27,10 @@ use crate::geometry::PairGeometry;
 use crate::params::Params;
 use crate::surface::{FlankGrid, Surfaces};
 use crate::tribology as tri;
-use crate::wear_edge::{EdgeStep, EdgeZone, LatestFields, PointMotion, book_all};
+use crate::wear_edge::{
+    EdgeEvent, EdgeStep, EdgeZone, LatestFields, PlannedStep, PointMotion, book_all,
+};
+use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 /// Per-node constants and the latest-passage fields of one gear's flank grid.
@@ -109,6 +112,50 @@ pub struct WearModel {
     /// The speed powers of the last speed seen (not state: recomputed after a restore).
     #[serde(skip)]
     powers: PowersCache,
+    /// The load-independent part of the tip edge bookings of every step index (derived from the
+    /// zones and the grids: built by [`WearModel::new`], rebuilt after a restore).
+    #[serde(skip)]
+    edge_plan: EdgePlanCache,
+}
+
+/// One contact point's planned edge booking in one zone (see [`EdgePlan`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct EdgePoint {
+    /// Load/length indices at the start and the end of the step (the slot shifts at the wrap).
+    old: u32,
+    new: u32,
+    zone: u32,
+    slice: u32,
+    /// Its events `events[start..end]`.
+    start: u32,
+    end: u32,
+}
+
+/// The tip edge bookings of the rig's forward drive, precomputed per step index within the mesh
+/// period: for each step the points (slot, slice) whose motion reaches a zone, in the order the
+/// direct evaluation books them (points by slot and slice, zones in order), and their
+/// [`EdgeEvent`]s. Only the load and length interpolation, the powers of w and the booking are
+/// left to the step.
+#[derive(Clone, Debug, PartialEq)]
+struct EdgePlan {
+    /// Slots the plan was built for.
+    pairs: usize,
+    /// Points of step index s: `points[steps[s].0..steps[s].1]`.
+    steps: Vec<(u32, u32)>,
+    points: Vec<EdgePoint>,
+    events: Vec<EdgeEvent>,
+    /// (ds, arc nodes) of each zone's edge arc ([`EdgeZone::arc_of`]).
+    arcs: Vec<(f64, usize)>,
+}
+
+/// The cached [`EdgePlan`] (derived data: not part of the model's value, any two compare equal).
+#[derive(Clone, Debug, Default)]
+struct EdgePlanCache(Option<Arc<EdgePlan>>);
+
+impl PartialEq for EdgePlanCache {
+    fn eq(&self, _: &EdgePlanCache) -> bool {
+        true
+    }
 }
 
 /// The cached [`SpeedPowers`]: not part of the model's value (any two compare equal).
@@ -423,6 +470,7 @@ impl WearModel {
             schedule: Vec::new(),
             zero_row,
             powers: PowersCache(None),
+            edge_plan: EdgePlanCache(None),
             edges: [1usize, 0]
                 .into_iter()
                 .filter_map(|g| EdgeZone::new(p, geo, s, g))
@@ -431,7 +479,104 @@ impl WearModel {
         w.schedule = (0..spm)
             .map(|s| w.build_schedule(s, geo.pair_slots()))
             .collect();
+        if !w.edges.is_empty() {
+            w.edge_plan = EdgePlanCache(Some(Arc::new(w.build_edge_plan(s, geo.pair_slots()))));
+        }
         w
+    }
+
+    /// The [`EdgePlan`] of every step index for `pairs` slots (pure in the zones, the slot
+    /// positions and the grids' node layout).
+    fn build_edge_plan(&self, s: &Surfaces, pairs: usize) -> EdgePlan {
+        let nf = self.g0.len();
+        let spm = self.steps_per_mesh;
+        let zero = pairs * nf;
+        let dg = self.dg_step;
+        let grids = |z: &EdgeZone| {
+            if z.gear == 0 {
+                (&s.pinion, &s.wheel)
+            } else {
+                (&s.wheel, &s.pinion)
+            }
+        };
+        // two passes: count, then fill buffers of the exact size (no growth, no shrinking copy)
+        let (mut n_points, mut n_events) = (0, 0);
+        let (mut steps, mut points, mut events) = (Vec::new(), Vec::new(), Vec::new());
+        for pass in 0..2 {
+            if pass == 1 {
+                steps = Vec::with_capacity(spm);
+                points = Vec::with_capacity(n_points);
+                events = Vec::with_capacity(n_events);
+            }
+            let mut scratch = Vec::new();
+            for s_old in 0..spm {
+                let wrap = s_old + 1 == spm;
+                let first = points.len() as u32;
+                for p in 0..pairs {
+                    for k in 0..nf {
+                        let old = p * nf + k;
+                        let new = if !wrap {
+                            old
+                        } else if p + 1 < pairs {
+                            old + nf
+                        } else {
+                            zero
+                        };
+                        let g = self.position(s_old, p, k);
+                        let g = [g, g + dg];
+                        let (lo, hi) = (g[0].min(g[1]), g[0].max(g[1]));
+                        for (zi, z) in self.edges.iter().enumerate() {
+                            let (zlo, zhi) = z.range();
+                            if hi < zlo || lo > zhi {
+                                continue;
+                            }
+                            let (own, mate) = grids(z);
+                            let out = if pass == 0 {
+                                scratch.clear();
+                                &mut scratch
+                            } else {
+                                &mut events
+                            };
+                            let start = out.len();
+                            z.plan(own, mate, k, g, out);
+                            let end = out.len();
+                            if end == start {
+                                continue;
+                            }
+                            if pass == 0 {
+                                n_points += 1;
+                                n_events += end - start;
+                                continue;
+                            }
+                            points.push(EdgePoint {
+                                old: old as u32,
+                                new: new as u32,
+                                zone: zi as u32,
+                                slice: k as u32,
+                                start: start as u32,
+                                end: end as u32,
+                            });
+                        }
+                    }
+                }
+                steps.push((first, points.len() as u32));
+            }
+        }
+        let arcs = self
+            .edges
+            .iter()
+            .map(|z| {
+                let (_, ds, na) = z.arc_of(grids(z).0);
+                (ds, na)
+            })
+            .collect();
+        EdgePlan {
+            pairs,
+            steps,
+            points,
+            events,
+            arcs,
+        }
     }
 
     /// Crossings of the step starting at step index `s_old` (see [`Crossing`]).
@@ -589,52 +734,125 @@ impl WearModel {
         }
         self.crossings += crossings;
         if !self.edges.is_empty() {
-            // the tip edge contacts of the step, booked where they are
+            // the tip edge contacts of the step, booked where they are, from the edge plan
             let nf = self.g0.len();
             let pairs = (loads_old.len() - 1) / nf;
-            let wrap = s_old + 1 == self.steps_per_mesh;
-            let zero = pairs * nf;
-            let dg = self.dg_step;
-            let this = &*self;
-            let motions = (0..pairs).flat_map(|p| {
-                (0..nf).map(move |k| {
-                    let old = p * nf + k;
-                    let new = if !wrap {
-                        old
-                    } else if p + 1 < pairs {
-                        old + nf
-                    } else {
-                        zero
-                    };
-                    let g = this.position(s_old, p, k);
-                    PointMotion {
-                        slice: k,
-                        g: [g, g + dg],
-                        load: [loads_old[old], loads_new[new]],
-                        length: [lengths_old[old], lengths_new[new]],
-                    }
-                })
-            });
-            // only the points that reach a zone and carry load at a step end
-            let ranges: Vec<(f64, f64)> = self.edges.iter().map(|z| z.range()).collect();
-            let motions: Vec<PointMotion> = motions
-                .filter(|m| {
-                    (m.load[0] > 0.0 || m.load[1] > 0.0)
-                        && ranges
-                            .iter()
-                            .any(|&(lo, hi)| m.g[0].max(m.g[1]) >= lo && m.g[0].min(m.g[1]) <= hi)
-                })
-                .collect();
-            let st = EdgeStep {
-                omega07,
-                k0,
-                threshold,
-                weights,
-                cos_bb: self.cos_bb,
-            };
-            reached |= self.book_edges(surfaces, motions.into_iter(), &st);
+            if !self.edge_plan.0.as_ref().is_some_and(|pl| pl.pairs == pairs) {
+                // after a restore (the plan is derived data, not state)
+                let plan = self.build_edge_plan(surfaces, pairs);
+                self.edge_plan = EdgePlanCache(Some(Arc::new(plan)));
+            }
+            let st = PlannedStep::new(
+                EdgeStep {
+                    omega07,
+                    k0,
+                    threshold,
+                    weights,
+                    cos_bb: self.cos_bb,
+                },
+                w_boundary,
+                w_full_film,
+            );
+            let rows = [loads_old, loads_new, lengths_old, lengths_new];
+            reached |= self.book_edges_planned(surfaces, s_old, rows, &st);
         }
         reached
+    }
+
+    /// The tip edge bookings of the step from step index `s_old` ([`EdgePlan`]); `rows` = loads
+    /// at both step ends, lengths at both step ends. True if the threshold was reached.
+    fn book_edges_planned(
+        &mut self,
+        surfaces: &mut Surfaces,
+        s_old: usize,
+        rows: [&[f64]; 4],
+        st: &PlannedStep,
+    ) -> bool {
+        let WearModel {
+            pinion,
+            wheel,
+            edges,
+            edge_plan,
+            crossings,
+            ..
+        } = self;
+        let Some(plan) = edge_plan.0.as_deref() else {
+            return false;
+        };
+        let [loads_old, loads_new, lengths_old, lengths_new] = rows;
+        let mut pn = LatestFields {
+            stress: &mut pinion.stress,
+            sliding: &mut pinion.sliding,
+            coefficient: &mut pinion.coefficient,
+        };
+        let mut wn = LatestFields {
+            stress: &mut wheel.stress,
+            sliding: &mut wheel.sliding,
+            coefficient: &mut wheel.coefficient,
+        };
+        let (a, b) = plan.steps[s_old];
+        let mut reached = false;
+        for pt in &plan.points[a as usize..b as usize] {
+            let (old, new) = (pt.old as usize, pt.new as usize);
+            let load = [loads_old[old], loads_new[new]];
+            if !(load[0] > 0.0 || load[1] > 0.0) {
+                continue;
+            }
+            let length = [lengths_old[old], lengths_new[new]];
+            let z = &mut edges[pt.zone as usize];
+            let ev = &plan.events[pt.start as usize..pt.end as usize];
+            let arc = plan.arcs[pt.zone as usize];
+            let k = pt.slice as usize;
+            let (r, c) = if z.gear == 0 {
+                let (own, mate) = (&mut surfaces.pinion, &mut surfaces.wheel);
+                z.book_planned(own, mate, &mut wn, ev, k, load, length, arc, st)
+            } else {
+                let (own, mate) = (&mut surfaces.wheel, &mut surfaces.pinion);
+                z.book_planned(own, mate, &mut pn, ev, k, load, length, arc, st)
+            };
+            reached |= r;
+            *crossings += c;
+        }
+        reached
+    }
+
+    /// The tip edge bookings of the step from `s_old` evaluated directly ([`EdgeZone::book`] of
+    /// each point's motion): the reference of [`EdgePlan`] in the tests.
+    #[cfg(test)]
+    fn book_edges_direct(
+        &mut self,
+        surfaces: &mut Surfaces,
+        s_old: usize,
+        rows: [&[f64]; 4],
+        st: &EdgeStep,
+    ) -> bool {
+        let [loads_old, loads_new, lengths_old, lengths_new] = rows;
+        let nf = self.g0.len();
+        let pairs = (loads_old.len() - 1) / nf;
+        let wrap = s_old + 1 == self.steps_per_mesh;
+        let zero = pairs * nf;
+        let dg = self.dg_step;
+        let mut motions = Vec::new();
+        for p in 0..pairs {
+            for k in 0..nf {
+                let old = p * nf + k;
+                let new = if !wrap {
+                    old
+                } else if p + 1 < pairs {
+                    old + nf
+                } else {
+                    zero
+                };
+                let g = self.position(s_old, p, k);
+                motions.push(PointMotion {
+                    slice: k,
+                    g: [g, g + dg],
+                    load: [loads_old[old], loads_new[new]],
+                    length: [lengths_old[old], lengths_new[new]],
+                });
+            }
+        }
+        self.book_edges(surfaces, motions.into_iter(), st)
     }
 
     /// Book the tip edge contacts of `motions` (`wear_edge`); true if the threshold was reached.
@@ -1177,6 +1395,81 @@ const SWEEP_CHUNK: usize = 64;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::PairGeometry;
+    use crate::params::Params;
+    use crate::surface::Surfaces;
+
+    /// The edge plan books what the direct evaluation of every point's motion books
+    /// ([`EdgeZone::book`]), bit for bit: wear on both flanks and arcs, latest-passage fields and
+    /// crossing counts, for every step index of the mesh period, with loads that vanish at one or
+    /// both step ends and speeds in the boundary, mixed and full-film regimes.
+    #[test]
+    fn edge_plan_books_what_the_direct_evaluation_books() {
+        let mut p = Params::preset("yuan2025").unwrap();
+        for (n, v) in [("n_profile", 30.0), ("n_face", 8.0), ("steps_per_mesh", 32.0)] {
+            p.set(n, v).unwrap();
+        }
+        let geo = PairGeometry::new(&p).unwrap();
+        let mut surfaces = Surfaces::new(&p, &geo).unwrap();
+        // some applied wear: the zone constants differ from node to node
+        for (i, w) in surfaces.pinion.wear_applied.iter_mut().enumerate() {
+            *w = 1e-7 * ((i * 7919) % 13) as f64;
+        }
+        let model = WearModel::new(&p, &geo, &surfaces);
+        assert!(!model.edges.is_empty(), "the preset has tip edge contacts");
+        let nf = model.g0.len();
+        let pairs = geo.pair_slots();
+        let m = pairs * nf + 1;
+        let mut x = 0.4142f64;
+        let mut rand = move || {
+            x = (x * 997.0 + 0.1234).fract();
+            x
+        };
+        let (mut a, mut b) = (model.clone(), model.clone());
+        let (mut sa, mut sb) = (surfaces.clone(), surfaces.clone());
+        let mut booked = 0;
+        for (round, omega) in [1.0, 30.0, 104.7, 3e3, 1e5, 1e7].into_iter().enumerate() {
+            for s_old in 0..model.steps_per_mesh {
+                let mut row = |zero: f64| -> Vec<f64> {
+                    let mut v: Vec<f64> = (0..m).map(|_| 2e3 * rand()).collect();
+                    v.iter_mut().for_each(|x| {
+                        if rand() < zero {
+                            *x = 0.0
+                        }
+                    });
+                    v[m - 1] = 0.0;
+                    v
+                };
+                let (lo, ln) = (row(0.3), row(0.3));
+                let (eo, en) = (row(0.1), row(0.1));
+                let eo: Vec<f64> = eo.iter().map(|v| v * 1e-6).collect();
+                let en: Vec<f64> = en.iter().map(|v| v * 1e-6).collect();
+                let step = EdgeStep {
+                    omega07: f64::powf(omega, 0.7),
+                    k0: p.wear.boundary_coefficient,
+                    threshold: 1e-9,
+                    weights: [1e3 / model.pinion.teeth, 1e3 / model.wheel.teeth],
+                    cos_bb: model.cos_bb,
+                };
+                let sp = SpeedPowers::new(omega);
+                let planned = PlannedStep::new(step, sp.w_boundary, sp.w_full_film);
+                let rows = [&lo[..], &ln[..], &eo[..], &en[..]];
+                let ra = a.book_edges_planned(&mut sa, s_old, rows, &planned);
+                let rb = b.book_edges_direct(&mut sb, s_old, rows, &step);
+                assert_eq!(ra, rb, "round {round}, step {s_old}");
+            }
+            assert_eq!(a.crossings, b.crossings);
+            // JSON keeps every bit of every number (and the sign of zeros)
+            let same = serde_json::to_string(&(&a, &sa)).unwrap()
+                == serde_json::to_string(&(&b, &sb)).unwrap();
+            assert!(same, "round {round}: the planned and direct bookings differ");
+            booked = a.crossings;
+        }
+        assert!(booked > 1000, "{booked} edge bookings");
+        let plan = a.edge_plan.0.as_deref().unwrap();
+        assert_eq!(plan.pairs, pairs);
+        assert!(plan.events.iter().any(|e| e.idx == crate::wear_edge::ARC_EVENT));
+    }
 
     /// The nodes the two passes of the sweep visit for one point.
     fn sweep_nodes<const FORWARD: bool>(u_old: f64, u_new: f64, n: usize) -> Vec<i64> {

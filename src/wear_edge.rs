@@ -385,6 +385,222 @@ impl EdgeZone {
     }
 }
 
+/// One load-independent part of an edge booking, precomputed by [`EdgeZone::plan`]: a crossing
+/// of a mating flank node or the arc booking of one sub-step, with the fraction of the step at
+/// which the point's load and length are interpolated and the interpolated zone constants (the
+/// values [`EdgeZone::book`] computes, with the same expressions).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EdgeEvent {
+    /// ((g − g_a)/(g_b − g_a)) clamped to [0, 1] at the crossing (mate) or sub-step middle (arc).
+    pub frac: f64,
+    pub c_p: f64,
+    pub c_a: f64,
+    pub c_f: f64,
+    /// c_f^(1/0.13): the film regime without the powf where it is certain (see [`edge_coefficient`]).
+    pub c_w: f64,
+    /// Mate crossing: the mating flank's sliding coefficient λ. Arc: the sub-step's sliding
+    /// distance |v_slide|·h [m].
+    pub x: f64,
+    /// Arc: arc length s_m of the contact centre at the sub-step middle [m] (mate: 0).
+    pub sm: f64,
+    /// Mate crossing: field index j·n_face + k of the mating flank node; [`ARC_EVENT`] for an arc
+    /// booking.
+    pub idx: u32,
+}
+
+/// [`EdgeEvent::idx`] of an arc booking.
+pub const ARC_EVENT: u32 = u32::MAX;
+
+/// Per-call constants of a planned booking ([`EdgeZone::book_planned`]): [`EdgeStep`] and the
+/// film-regime limits in w per unit c_w, widened by a relative margin (see [`edge_coefficient`]).
+#[derive(Clone, Copy, Debug)]
+pub struct PlannedStep {
+    pub step: EdgeStep,
+    /// (2ω_p^0.7)^(1/0.13)·(1 + 1e-9) and (ω_p^0.7/4)^(1/0.13)·(1 − 1e-9).
+    pub w_boundary: f64,
+    pub w_full_film: f64,
+}
+
+impl PlannedStep {
+    /// The limits from the unwidened ones of `wear::SpeedPowers`.
+    pub fn new(step: EdgeStep, w_boundary: f64, w_full_film: f64) -> PlannedStep {
+        PlannedStep {
+            step,
+            w_boundary: w_boundary * (1.0 + 1e-9),
+            w_full_film: w_full_film * (1.0 - 1e-9),
+        }
+    }
+}
+
+/// Wear coefficient k(λ) (Eq. 13) of a passage at line load w, λ = c_f·ω_p^0.7·w^−0.13 (Eq. 15):
+/// the value of `priest_taylor(c_f·ω07·w.powf(−0.13), k₀)` bit for bit. The powf is skipped
+/// where the regime is certain: λ < ½ ⟺ w > c_w·(2ω^0.7)^(1/0.13); the limits carry a relative
+/// margin of 1e-9 in w (1.3e-10 in λ), far above the few ulps of rounding in λ, so a shortcut
+/// never decides a case the direct evaluation would decide otherwise.
+#[inline(always)]
+pub fn edge_coefficient(e: &EdgeEvent, w: f64, st: &PlannedStep) -> f64 {
+    if w > e.c_w * st.w_boundary {
+        st.step.k0
+    } else if w < e.c_w * st.w_full_film {
+        0.0
+    } else {
+        tri::priest_taylor(e.c_f * st.step.omega07 * w.powf(-0.13), st.step.k0)
+    }
+}
+
+impl EdgeZone {
+    /// The load-independent parts of [`EdgeZone::book`] for a point of slice `slice` moving from
+    /// g[0] to g[1], appended to `out` in the order `book` books them (same sub-steps, mating
+    /// nodes, fractions and zone constants, computed with the same expressions).
+    pub fn plan(
+        &self,
+        own: &FlankGrid,
+        mate: &FlankGrid,
+        slice: usize,
+        g: [f64; 2],
+        out: &mut Vec<EdgeEvent>,
+    ) {
+        let (zlo, zhi) = self.range();
+        let [ga, gb] = g;
+        let (lo, hi) = (ga.min(gb).max(zlo), ga.max(gb).min(zhi));
+        if !(hi > lo) {
+            return;
+        }
+        let forward = gb > ga;
+        let nf = self.n_face;
+        let np = mate.roll.len();
+        let roll0 = mate.roll[0];
+        let inv_droll = (np - 1) as f64 / (mate.roll[np - 1] - roll0);
+        let (arc_on, _, _) = self.arc_of(own);
+        let nsub = ((hi - lo) / SUB_STEP).ceil().max(1.0) as usize;
+        let h = (hi - lo) / nsub as f64;
+        let frac_at = |g: f64| ((g - ga) / (gb - ga)).clamp(0.0, 1.0);
+        let event = |frac: f64, c: &EdgeConstants, x: f64, sm: f64, idx: u32| EdgeEvent {
+            frac,
+            c_p: c.c_p,
+            c_a: c.c_a,
+            c_f: c.c_f,
+            c_w: c.c_f.powf(1.0 / 0.13),
+            x,
+            sm,
+            idx,
+        };
+        for q in 0..nsub {
+            let (x0, x1) = (lo + q as f64 * h, lo + (q + 1) as f64 * h);
+            let (gs, ge) = if forward { (x0, x1) } else { (x1, x0) };
+            let (rs, ss) = self.position_at(gs);
+            let (re, se) = self.position_at(ge);
+            let (us, ue) = ((rs - roll0) * inv_droll, (re - roll0) * inv_droll);
+            if ue != us {
+                let (a, b) = if ue > us {
+                    ((us.floor() + 1.0).max(0.0), ue.floor().min(np as f64 - 1.0))
+                } else {
+                    (ue.ceil().max(0.0), (us.ceil() - 1.0).min(np as f64 - 1.0))
+                };
+                let mut j = a;
+                while j <= b {
+                    let gc = gs + (ge - gs) * ((j - us) / (ue - us));
+                    let c = self.constants_at(gc, slice, false);
+                    let idx = (j as usize * nf + slice) as u32;
+                    out.push(event(frac_at(gc), &c, c.slide, 0.0, idx));
+                    j += 1.0;
+                }
+            }
+            if !arc_on {
+                continue;
+            }
+            let gm = 0.5 * (gs + ge);
+            let c = self.constants_at(gm, slice, true);
+            let (i0, t0) = self.cell(gm);
+            let slip = self.slip[i0] + (self.slip[i0 + 1] - self.slip[i0]) * t0;
+            let sm = 0.5 * (ss + se);
+            out.push(event(frac_at(gm), &c, slip * h, sm, ARC_EVENT));
+        }
+    }
+
+    /// (arc nodes booked, arc node spacing ds, arc node count) of the edge arc `own`.
+    pub fn arc_of(&self, own: &FlankGrid) -> (bool, f64, usize) {
+        let na = own.arc.len();
+        let ds = if na >= 2 {
+            own.arc[na - 1] / (na - 1) as f64
+        } else {
+            0.0
+        };
+        (ds > 0.0 && own.arc_wear.len() == na * self.n_face, ds, na)
+    }
+
+    /// Book a point's motion from its [`EdgeZone::plan`] `events`: the same passages, values and
+    /// order as [`EdgeZone::book`] of that motion (`load`, `length` at both step ends; `arc` =
+    /// (ds, arc nodes) of [`EdgeZone::arc_of`]). Returns (threshold reached, crossings).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn book_planned(
+        &mut self,
+        own: &mut FlankGrid,
+        mate: &mut FlankGrid,
+        mate_nodes: &mut LatestFields<'_>,
+        events: &[EdgeEvent],
+        slice: usize,
+        load: [f64; 2],
+        length: [f64; 2],
+        arc: (f64, usize),
+        st: &PlannedStep,
+    ) -> (bool, u64) {
+        let (w_own, w_mate) = (st.step.weights[self.gear], st.step.weights[1 - self.gear]);
+        let (ds, na) = arc;
+        let nf = self.n_face;
+        let threshold = st.step.threshold;
+        let mut reached = false;
+        let mut crossings = 0u64;
+        for e in events {
+            let f = load[0] + (load[1] - load[0]) * e.frac;
+            let len = length[0] + (length[1] - length[0]) * e.frac;
+            if !(f > 0.0 && len > 0.0) {
+                continue;
+            }
+            let w = f * st.step.cos_bb / len;
+            let sw = w.sqrt();
+            let stress = e.c_p * sw;
+            let coefficient = edge_coefficient(e, w, st);
+            if e.idx != ARC_EVENT {
+                let sliding = tri::sliding_distance(e.c_a * sw, e.x);
+                let depth = tri::archard_depth(coefficient, stress, sliding);
+                let idx = e.idx as usize;
+                mate.wear[idx] += depth * w_mate;
+                reached |= mate.wear[idx] - mate.wear_applied[idx] >= threshold;
+                mate_nodes.stress[idx] = stress;
+                mate_nodes.sliding[idx] = sliding;
+                mate_nodes.coefficient[idx] = coefficient;
+                crossings += 1;
+                continue;
+            }
+            let a = e.c_a * sw;
+            let sliding = e.x;
+            let depth = tri::archard_depth(coefficient, stress, sliding) * w_own;
+            // ceil/floor as in `book` (exact for the arc's small node coordinates)
+            let j0 = (-fast_floor(-((e.sm - a) / ds))).max(0);
+            let j1 = fast_floor((e.sm + a) / ds).min(na as i64 - 1);
+            for j in j0..=j1 {
+                let idx = j as usize * nf + slice;
+                own.arc_wear[idx] += depth;
+                reached |= own.arc_wear[idx] - own.arc_wear_applied[idx] >= threshold;
+                self.stress[idx] = stress;
+                self.sliding[idx] = sliding;
+                self.coefficient[idx] = coefficient;
+                crossings += 1;
+            }
+        }
+        (reached, crossings)
+    }
+}
+
+/// floor(x) for |x| < 2^62 without the libm call (exact).
+#[inline(always)]
+fn fast_floor(x: f64) -> i64 {
+    let t = x as i64;
+    if (t as f64) > x { t - 1 } else { t }
+}
+
 /// Longest sub-step of g in [`EdgeZone::book`] [m]: the contact moves ≈ 3 µm (half an arc node
 /// spacing) over the arc and ≈ 0.15 mm over the mating flank in it (yuan2025: two sub-steps per
 /// internal step at 32 steps per mesh).
