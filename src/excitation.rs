@@ -74,6 +74,70 @@ pub struct MeshTables {
     /// flank, `edge`). Empty (κ = 1) for tables without it.
     #[serde(default)]
     pub wheel_lever: Vec<f64>,
+    /// Which points carry load and which have a lever factor c ≠ 1 at each position (derived
+    /// from `loads` and `levers` on first use; not part of the value).
+    pub live: LiveCache,
+}
+
+/// The live points of the tables (see [`LivePoints`]), built once on first use.
+#[derive(Clone, Debug, Default)]
+pub struct LiveCache(std::sync::OnceLock<LivePoints>);
+
+impl PartialEq for LiveCache {
+    /// Derived data: any two compare equal (the tables' value is in their other fields).
+    fn eq(&self, _: &LiveCache) -> bool {
+        true
+    }
+}
+
+/// Per position i, ascending point indices idx = p·slices + k: `loaded` the points with a load
+/// entry other than +0.0 at some level (all others interpolate to +0.0 at any force), `levered`
+/// the points with a lever factor c ≠ 1 (the only ones in [`MeshTables::lever_deficit`]'s sum).
+/// Position i's points are `idx[start[i]..start[i + 1]]`.
+#[derive(Clone, Debug, Default)]
+pub struct LivePoints {
+    loaded_start: Vec<u32>,
+    loaded: Vec<u32>,
+    levered_start: Vec<u32>,
+    levered: Vec<u32>,
+}
+
+impl LivePoints {
+    fn of(t: &MeshTables) -> LivePoints {
+        let (n, nl, m) = (t.positions, t.load_levels.len(), t.pairs * t.slices);
+        let mut lp = LivePoints {
+            loaded_start: vec![0],
+            levered_start: vec![0],
+            ..LivePoints::default()
+        };
+        let loads_ok = t.loads.len() == n * nl * m;
+        let levers_ok = t.levers.len() == n * m;
+        for i in 0..n {
+            for idx in 0..m {
+                let loaded = !loads_ok
+                    || (0..nl).any(|j| t.loads[(i * nl + j) * m + idx].to_bits() != 0);
+                if loaded {
+                    lp.loaded.push(idx as u32);
+                }
+                if levers_ok && t.levers[i * m + idx] != 1.0 {
+                    lp.levered.push(idx as u32);
+                }
+            }
+            lp.loaded_start.push(lp.loaded.len() as u32);
+            lp.levered_start.push(lp.levered.len() as u32);
+        }
+        lp
+    }
+
+    #[inline]
+    fn loaded_at(&self, i: usize) -> &[u32] {
+        &self.loaded[self.loaded_start[i] as usize..self.loaded_start[i + 1] as usize]
+    }
+
+    #[inline]
+    fn levered_at(&self, i: usize) -> &[u32] {
+        &self.levered[self.levered_start[i] as usize..self.levered_start[i + 1] as usize]
+    }
 }
 
 /// The serialized form of [`MeshTables`]: the same fields, `lengths` with the index of `loads`
@@ -144,6 +208,7 @@ impl From<MeshTablesWire> for MeshTables {
             candidate_end: w.candidate_end,
             levers: w.levers,
             wheel_lever: w.wheel_lever,
+            live: LiveCache::default(),
         }
     }
 }
@@ -211,6 +276,23 @@ pub fn phase_bracket(positions: usize, phase: f64) -> (usize, usize, f64, bool) 
         (i, 0, t, true)
     } else {
         (i, i + 1, t, false)
+    }
+}
+
+/// Calls `f(idx)` once for every index of the ascending lists `a` and `b − shift` (the entries
+/// of `b` below `shift` dropped), in ascending order.
+#[inline(always)]
+fn for_each_union(a: &[u32], b: &[u32], shift: usize, mut f: impl FnMut(usize)) {
+    let shift = shift as u32;
+    let b = &b[b.partition_point(|&x| x < shift)..];
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        let x = a.get(i).copied().unwrap_or(u32::MAX);
+        let y = b.get(j).map_or(u32::MAX, |&y| y - shift);
+        let idx = x.min(y);
+        i += (x == idx) as usize;
+        j += (y == idx) as usize;
+        f(idx as usize);
     }
 }
 
@@ -573,6 +655,7 @@ impl MeshTables {
             candidate_start: geo.candidates().0,
             candidate_end: geo.candidates().1,
             wheel_lever: vec![],
+            live: LiveCache::default(),
         }
     }
 
@@ -770,38 +853,58 @@ impl MeshTables {
         let (zs, ze) = self.candidate_zone();
         let (a, e) = (zs - reach, ze + reach);
         let g_phase = phase * self.base_pitch;
-        let mut sum = 0.0;
+        // the lengths of every point in the zone (a point's length matters at a step end where
+        // it is unloaded: its line load is interpolated from the other end); loads 0 for now
         for p in 0..ps {
             let q = if wrap { p + 1 } else { p };
             for k in 0..ns {
                 let idx = p * ns + k;
                 let g = g0[idx] + g_phase;
+                loads[idx] = 0.0;
                 if g < a || g > e {
-                    loads[idx] = 0.0;
                     lengths[idx] = 0.0;
                     continue;
                 }
-                let lo0 = (1.0 - s) * l00[idx] + s * l01[idx];
                 let le0 = (1.0 - s) * e00[idx] + s * e01[idx];
-                let (x, y) = if t == 0.0 {
-                    (lo0 + 0.0, le0 + 0.0)
+                lengths[idx] = if t == 0.0 {
+                    le0 + 0.0
                 } else {
-                    let (lo1, le1) = if q < ps {
+                    let le1 = if q < ps {
                         let jdx = q * ns + k;
-                        (
-                            (1.0 - s) * l10[jdx] + s * l11[jdx],
-                            (1.0 - s) * e10[jdx] + s * e11[jdx],
-                        )
+                        (1.0 - s) * e10[jdx] + s * e11[jdx]
                     } else {
-                        (0.0, 0.0)
+                        0.0
                     };
-                    ((1.0 - t) * lo0 + t * lo1, (1.0 - t) * le0 + t * le1)
+                    (1.0 - t) * le0 + t * le1
                 };
-                loads[idx] = x;
-                lengths[idx] = y;
-                sum += x;
             }
         }
+        // the loads of the points with a load entry at a bracketing position, in ascending
+        // order (every other point interpolates to +0.0, which adds nothing to the sum)
+        let live = self.live_points();
+        let shift = if wrap { ns } else { 0 };
+        let next: &[u32] = if t == 0.0 { &[] } else { live.loaded_at(i1) };
+        let mut sum = 0.0;
+        for_each_union(live.loaded_at(i0), next, shift, |idx| {
+            let g = g0[idx] + g_phase;
+            if g < a || g > e {
+                return;
+            }
+            let lo0 = (1.0 - s) * l00[idx] + s * l01[idx];
+            let x = if t == 0.0 {
+                lo0 + 0.0
+            } else {
+                let jdx = idx + shift;
+                let lo1 = if jdx < m {
+                    (1.0 - s) * l10[jdx] + s * l11[jdx]
+                } else {
+                    0.0
+                };
+                (1.0 - t) * lo0 + t * lo1
+            };
+            loads[idx] = x;
+            sum += x;
+        });
         sum
     }
 
@@ -828,29 +931,29 @@ impl MeshTables {
             (i1 * nl + j) * m,
             (i1 * nl + j1) * m,
         );
+        // only points with c ≠ 1 at either bracketing position contribute (d0 or d1 ≠ 0), in
+        // ascending order as in a pass over all points
+        let live = self.live_points();
+        let shift = if wrap { ns } else { 0 };
         let mut deficit = 0.0;
-        for p in 0..ps {
-            let q = if wrap { p + 1 } else { p };
-            for k in 0..ns {
-                let idx = p * ns + k;
-                if out[idx] == 0.0 {
-                    continue; // outside the zone (or unloaded): no share in Σ F either
-                }
-                let jdx = q * ns + k;
-                let d0 = 1.0 - c0[idx];
-                let d1 = if q < ps { 1.0 - c1[jdx] } else { 0.0 };
-                if d0 == 0.0 && d1 == 0.0 {
-                    continue;
-                }
-                let lo0 = (1.0 - s) * v[b00 + idx] + s * v[b01 + idx];
-                let lo1 = if q < ps {
-                    (1.0 - s) * v[b10 + jdx] + s * v[b11 + jdx]
-                } else {
-                    0.0
-                };
-                deficit += (1.0 - t) * d0 * lo0 + t * d1 * lo1;
+        for_each_union(live.levered_at(i0), live.levered_at(i1), shift, |idx| {
+            if out[idx] == 0.0 {
+                return; // outside the zone (or unloaded): no share in Σ F either
             }
-        }
+            let jdx = idx + shift;
+            let d0 = 1.0 - c0[idx];
+            let d1 = if jdx < m { 1.0 - c1[jdx] } else { 0.0 };
+            if d0 == 0.0 && d1 == 0.0 {
+                return;
+            }
+            let lo0 = (1.0 - s) * v[b00 + idx] + s * v[b01 + idx];
+            let lo1 = if jdx < m {
+                (1.0 - s) * v[b10 + jdx] + s * v[b11 + jdx]
+            } else {
+                0.0
+            };
+            deficit += (1.0 - t) * d0 * lo0 + t * d1 * lo1;
+        });
         deficit
     }
 
@@ -917,6 +1020,12 @@ impl MeshTables {
             }
         }
         sum
+    }
+
+    /// The live points of the tables ([`LivePoints`], built on the first call).
+    #[inline]
+    fn live_points(&self) -> &LivePoints {
+        self.live.0.get_or_init(|| LivePoints::of(self))
     }
 
     /// True when `lengths` holds one row per position (not empty: tables serialized before the
