@@ -116,6 +116,103 @@ pub struct WearModel {
     /// zones and the grids: built by [`WearModel::new`], rebuilt after a restore).
     #[serde(skip)]
     edge_plan: EdgePlanCache,
+    /// The `schedule` with the crossings of both gears' nodes at the same moment of the same
+    /// point merged (derived from `schedule`: built by [`WearModel::new`], rebuilt after a
+    /// restore).
+    #[serde(skip)]
+    twin_plan: TwinPlanCache,
+}
+
+/// Crossings of a pinion and a wheel node by one point at one moment (the same `old`, `new` and
+/// `frac` bit for bit): the load, length and line load are interpolated once for both.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TwinCrossing {
+    old: u32,
+    new: u32,
+    frac: f64,
+    /// Field index of the pinion and of the wheel node.
+    node: [u32; 2],
+}
+
+/// The crossings of each step index as twins and single crossings. Within a step every node is
+/// crossed at most once (checked when built; otherwise all crossings stay single, in the
+/// schedule's order), so the order of the bookings does not change any value.
+#[derive(Clone, Debug, PartialEq)]
+struct TwinPlan {
+    /// Step s: `twins[steps[s][0]..steps[s][1]]`, `singles[steps[s][2]..steps[s][3]]`.
+    steps: Vec<[u32; 4]>,
+    twins: Vec<TwinCrossing>,
+    singles: Vec<Crossing>,
+}
+
+impl TwinPlan {
+    fn of(schedule: &[Vec<Crossing>]) -> TwinPlan {
+        let mut plan = TwinPlan {
+            steps: Vec::with_capacity(schedule.len()),
+            twins: Vec::new(),
+            singles: Vec::new(),
+        };
+        for cs in schedule {
+            let (t0, s0) = (plan.twins.len() as u32, plan.singles.len() as u32);
+            let key = |c: &Crossing| (c.old, c.new, c.frac.to_bits());
+            let mut nodes: Vec<(u8, u32)> = cs.iter().map(|c| (c.gear, c.node)).collect();
+            nodes.sort_unstable();
+            let unique = nodes.windows(2).all(|w| w[0] != w[1]);
+            // wheel crossings by key, to pair the pinion crossings with
+            let mut wheel: Vec<(u32, u32, u64, usize)> = cs
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.gear == 1)
+                .map(|(i, c)| {
+                    let (a, b, f) = key(c);
+                    (a, b, f, i)
+                })
+                .collect();
+            wheel.sort_unstable();
+            let mut used = vec![false; cs.len()];
+            if unique {
+                for (i, c) in cs.iter().enumerate().filter(|(_, c)| c.gear == 0) {
+                    let (a, b, f) = key(c);
+                    let at = wheel.partition_point(|w| (w.0, w.1, w.2) < (a, b, f));
+                    let Some(&(wa, wb, wf, wi)) = wheel.get(at) else {
+                        continue;
+                    };
+                    if (wa, wb, wf) != (a, b, f) || used[wi] {
+                        continue;
+                    }
+                    used[i] = true;
+                    used[wi] = true;
+                    plan.twins.push(TwinCrossing {
+                        old: c.old,
+                        new: c.new,
+                        frac: c.frac,
+                        node: [c.node, cs[wi].node],
+                    });
+                }
+            }
+            plan.singles
+                .extend(cs.iter().zip(&used).filter(|(_, u)| !**u).map(|(c, _)| *c));
+            plan.steps.push([
+                t0,
+                plan.twins.len() as u32,
+                s0,
+                plan.singles.len() as u32,
+            ]);
+        }
+        plan.twins.shrink_to_fit();
+        plan.singles.shrink_to_fit();
+        plan
+    }
+}
+
+/// The cached [`TwinPlan`] (derived data: any two compare equal).
+#[derive(Clone, Debug, Default)]
+struct TwinPlanCache(Option<Arc<TwinPlan>>);
+
+impl PartialEq for TwinPlanCache {
+    fn eq(&self, _: &TwinPlanCache) -> bool {
+        true
+    }
 }
 
 /// One contact point's planned edge booking in one zone (see [`EdgePlan`]).
@@ -337,15 +434,6 @@ fn fast_floor(x: f64) -> i64 {
 
 impl GearNodes {
     #[inline]
-    fn constants(&self, idx: usize) -> NodeConstants {
-        NodeConstants {
-            slide: self.slide[idx],
-            c_p: self.c_p[idx],
-            c_a: self.c_a[idx],
-            c_f: self.c_f[idx],
-        }
-    }
-    #[inline]
     fn profile_index(&self, j: usize) -> usize {
         if self.reversed {
             self.n_profile - 1 - j
@@ -471,6 +559,7 @@ impl WearModel {
             zero_row,
             powers: PowersCache(None),
             edge_plan: EdgePlanCache(None),
+            twin_plan: TwinPlanCache(None),
             edges: [1usize, 0]
                 .into_iter()
                 .filter_map(|g| EdgeZone::new(p, geo, s, g))
@@ -479,6 +568,7 @@ impl WearModel {
         w.schedule = (0..spm)
             .map(|s| w.build_schedule(s, geo.pair_slots()))
             .collect();
+        w.twin_plan = TwinPlanCache(Some(Arc::new(TwinPlan::of(&w.schedule))));
         if !w.edges.is_empty() {
             w.edge_plan = EdgePlanCache(Some(Arc::new(w.build_edge_plan(s, geo.pair_slots()))));
         }
@@ -692,45 +782,59 @@ impl WearModel {
             acceleration / self.pinion.teeth,
             acceleration / self.wheel.teeth,
         ];
+        if self.twin_plan.0.is_none() {
+            // after a restore (the plan is derived data, not state)
+            self.twin_plan = TwinPlanCache(Some(Arc::new(TwinPlan::of(&self.schedule))));
+        }
+        let st = NodeStep {
+            omega07,
+            w_boundary,
+            w_full_film,
+            k0,
+            threshold,
+        };
+        let plan = self.twin_plan.0.as_deref().expect("built above");
+        let [t0, t1, s0, s1] = plan.steps[s_old];
+        let mut gears = [
+            GearBook::new(&mut self.pinion, &mut surfaces.pinion, weights[0]),
+            GearBook::new(&mut self.wheel, &mut surfaces.wheel, weights[1]),
+        ];
+        let cos_bb = self.cos_bb;
+        // line load of the LTCA at the crossing: the point's load and effective length
+        // interpolated alike; None without load (a crossing is counted if the load is > 0)
+        let line_load = |old: u32, new: u32, frac: f64, crossings: &mut u64, n: u64| {
+            let (old, new) = (old as usize, new as usize);
+            let (l0, l1) = (loads_old[old], loads_new[new]);
+            let f = l0 + (l1 - l0) * frac;
+            if !(f > 0.0) {
+                return None;
+            }
+            *crossings += n;
+            let (b0, b1) = (lengths_old[old], lengths_new[new]);
+            let len = b0 + (b1 - b0) * frac;
+            if !(len > 0.0) {
+                return None;
+            }
+            Some(f * cos_bb / len)
+        };
         let mut reached = false;
         let mut crossings = 0u64;
-        for c in &self.schedule[s_old] {
-            let l0 = loads_old[c.old as usize];
-            let l1 = loads_new[c.new as usize];
-            let f = l0 + (l1 - l0) * c.frac;
-            if !(f > 0.0) {
+        for c in &plan.twins[t0 as usize..t1 as usize] {
+            let Some(w) = line_load(c.old, c.new, c.frac, &mut crossings, 2) else {
                 continue;
-            }
-            crossings += 1;
-            let idx = c.node as usize;
-            let (nodes, grid) = if c.gear == 0 {
-                (&mut self.pinion, &mut surfaces.pinion)
-            } else {
-                (&mut self.wheel, &mut surfaces.wheel)
             };
-            // line load of the LTCA: the point's effective length, interpolated like its load
-            let (b0, b1) = (lengths_old[c.old as usize], lengths_new[c.new as usize]);
-            let len = b0 + (b1 - b0) * c.frac;
-            if !(len > 0.0) {
+            let sw = w.sqrt();
+            let mut film = f64::NAN;
+            for (g, &node) in gears.iter_mut().zip(&c.node) {
+                reached |= g.book(node as usize, w, sw, &mut film, &st);
+            }
+        }
+        for c in &plan.singles[s0 as usize..s1 as usize] {
+            let Some(w) = line_load(c.old, c.new, c.frac, &mut crossings, 1) else {
                 continue;
-            }
-            let w = f * self.cos_bb / len;
-            let cw = nodes.c_w[idx];
-            let ps = if w > cw * w_boundary {
-                passage_with_coefficient(&nodes.constants(idx), w, k0)
-            } else if w <= cw * w_full_film {
-                passage_with_coefficient(&nodes.constants(idx), w, 0.0)
-            } else {
-                passage(&nodes.constants(idx), w, omega07, k0)
             };
-            nodes.stress[idx] = ps.stress;
-            nodes.sliding[idx] = ps.sliding;
-            nodes.coefficient[idx] = ps.coefficient;
-            let wv = grid.wear[idx] + ps.depth * weights[c.gear as usize];
-            grid.wear[idx] = wv;
-            if wv - grid.wear_applied[idx] >= threshold {
-                reached = true;
-            }
+            let mut film = f64::NAN;
+            reached |= gears[c.gear as usize].book(c.node as usize, w, w.sqrt(), &mut film, &st);
         }
         self.crossings += crossings;
         if !self.edges.is_empty() {
@@ -1099,6 +1203,77 @@ impl WearModel {
             cos_bb: self.cos_bb,
         };
         reached | self.book_edges(surfaces, motions.into_iter(), &est)
+    }
+}
+
+/// Per-step constants of the rig schedule's passages ([`WearModel::accumulate_step`]).
+struct NodeStep {
+    omega07: f64,
+    /// Regime limits in w per unit c_w (see [`GearNodes::c_w`]).
+    w_boundary: f64,
+    w_full_film: f64,
+    k0: f64,
+    threshold: f64,
+}
+
+/// One gear's node constants, latest-passage fields and wear for the schedule's bookings.
+struct GearBook<'a> {
+    c_w: &'a [f64],
+    slide: &'a [f64],
+    c_p: &'a [f64],
+    c_a: &'a [f64],
+    c_f: &'a [f64],
+    stress: &'a mut [f64],
+    sliding: &'a mut [f64],
+    coefficient: &'a mut [f64],
+    wear: &'a mut [f64],
+    applied: &'a [f64],
+    /// Passage weight A/z.
+    weight: f64,
+}
+
+impl<'a> GearBook<'a> {
+    fn new(nodes: &'a mut GearNodes, grid: &'a mut FlankGrid, weight: f64) -> GearBook<'a> {
+        GearBook {
+            c_w: &nodes.c_w,
+            slide: &nodes.slide,
+            c_p: &nodes.c_p,
+            c_a: &nodes.c_a,
+            c_f: &nodes.c_f,
+            stress: &mut nodes.stress,
+            sliding: &mut nodes.sliding,
+            coefficient: &mut nodes.coefficient,
+            wear: &mut grid.wear,
+            applied: &grid.wear_applied,
+            weight,
+        }
+    }
+
+    /// One passage at node `idx` with line load w, √w = `sw` (Eqs. 8–15: [`passage`], or
+    /// [`passage_with_coefficient`] where the c_w limits decide the regime); `film` caches
+    /// w^−0.13 (NaN until computed). Returns true if the live wear reached the threshold.
+    #[inline(always)]
+    fn book(&mut self, idx: usize, w: f64, sw: f64, film: &mut f64, st: &NodeStep) -> bool {
+        let cw = self.c_w[idx];
+        let coefficient = if w > cw * st.w_boundary {
+            st.k0
+        } else if w <= cw * st.w_full_film {
+            0.0
+        } else {
+            if film.is_nan() {
+                *film = film_load_factor(w);
+            }
+            tri::priest_taylor(self.c_f[idx] * st.omega07 * *film, st.k0)
+        };
+        let stress = self.c_p[idx] * sw;
+        let sliding = tri::sliding_distance(self.c_a[idx] * sw, self.slide[idx]);
+        let depth = tri::archard_depth(coefficient, stress, sliding);
+        self.stress[idx] = stress;
+        self.sliding[idx] = sliding;
+        self.coefficient[idx] = coefficient;
+        let wv = self.wear[idx] + depth * self.weight;
+        self.wear[idx] = wv;
+        wv - self.applied[idx] >= st.threshold
     }
 }
 
