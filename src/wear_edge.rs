@@ -580,15 +580,26 @@ impl EdgeZone {
             // ceil/floor as in `book` (exact for the arc's small node coordinates)
             let j0 = (-fast_floor(-((e.sm - a) / ds))).max(0);
             let j1 = fast_floor((e.sm + a) / ds).min(na as i64 - 1);
-            for j in j0..=j1 {
-                let idx = j as usize * nf + slice;
-                own.arc_wear[idx] += depth;
-                reached |= own.arc_wear[idx] - own.arc_wear_applied[idx] >= threshold;
-                self.stress[idx] = stress;
-                self.sliding[idx] = sliding;
-                self.coefficient[idx] = coefficient;
-                crossings += 1;
+            if j1 < j0 {
+                continue;
             }
+            // arc nodes j0..=j1 of the slice: indices j·nf + slice
+            let r = j0 as usize * nf + slice..j1 as usize * nf + slice + 1;
+            let nodes = own.arc_wear[r.clone()]
+                .iter_mut()
+                .step_by(nf)
+                .zip(own.arc_wear_applied[r.clone()].iter().step_by(nf))
+                .zip(self.stress[r.clone()].iter_mut().step_by(nf))
+                .zip(self.sliding[r.clone()].iter_mut().step_by(nf))
+                .zip(self.coefficient[r].iter_mut().step_by(nf));
+            for ((((h, &h_applied), s), l), k) in nodes {
+                *h += depth;
+                reached |= *h - h_applied >= threshold;
+                *s = stress;
+                *l = sliding;
+                *k = coefficient;
+            }
+            crossings += (j1 - j0 + 1) as u64;
         }
         (reached, crossings)
     }
