@@ -74,8 +74,8 @@ pub struct MeshTables {
     /// flank, `edge`). Empty (κ = 1) for tables without it.
     #[serde(default)]
     pub wheel_lever: Vec<f64>,
-    /// Which points carry load and which have a lever factor c ≠ 1 at each position (derived
-    /// from `loads` and `levers` on first use; not part of the value).
+    /// The points with a lever factor c ≠ 1 at each position (derived from `levers` on first
+    /// use; not part of the value: tables are not modified in place after they are used).
     pub live: LiveCache,
 }
 
@@ -90,48 +90,34 @@ impl PartialEq for LiveCache {
     }
 }
 
-/// Per position i, ascending point indices idx = p·slices + k: `loaded` the points with a load
-/// entry other than +0.0 at some level (all others interpolate to +0.0 at any force), `levered`
-/// the points with a lever factor c ≠ 1 (the only ones in [`MeshTables::lever_deficit`]'s sum).
-/// Position i's points are `idx[start[i]..start[i + 1]]`.
+/// Per position i, the ascending point indices idx = p·slices + k with a lever factor c ≠ 1
+/// (the only points in [`MeshTables::lever_deficit`]'s sum): `levered[start[i]..start[i + 1]]`.
 #[derive(Clone, Debug, Default)]
 pub struct LivePoints {
-    loaded_start: Vec<u32>,
-    loaded: Vec<u32>,
     levered_start: Vec<u32>,
     levered: Vec<u32>,
 }
 
 impl LivePoints {
     fn of(t: &MeshTables) -> LivePoints {
-        let (n, nl, m) = (t.positions, t.load_levels.len(), t.pairs * t.slices);
-        let mut lp = LivePoints {
-            loaded_start: vec![0],
-            levered_start: vec![0],
-            ..LivePoints::default()
-        };
-        let loads_ok = t.loads.len() == n * nl * m;
+        let (n, m) = (t.positions, t.pairs * t.slices);
         let levers_ok = t.levers.len() == n * m;
+        let levered = |i: usize, idx: usize| levers_ok && t.levers[i * m + idx] != 1.0;
+        // the exact size first (no growth of the buffer)
+        let count = (0..n)
+            .map(|i| (0..m).filter(|&idx| levered(i, idx)).count())
+            .sum();
+        let mut lp = LivePoints {
+            levered_start: Vec::with_capacity(n + 1),
+            levered: Vec::with_capacity(count),
+        };
+        lp.levered_start.push(0);
         for i in 0..n {
-            for idx in 0..m {
-                let loaded = !loads_ok
-                    || (0..nl).any(|j| t.loads[(i * nl + j) * m + idx].to_bits() != 0);
-                if loaded {
-                    lp.loaded.push(idx as u32);
-                }
-                if levers_ok && t.levers[i * m + idx] != 1.0 {
-                    lp.levered.push(idx as u32);
-                }
-            }
-            lp.loaded_start.push(lp.loaded.len() as u32);
+            lp.levered
+                .extend((0..m).filter(|&idx| levered(i, idx)).map(|idx| idx as u32));
             lp.levered_start.push(lp.levered.len() as u32);
         }
         lp
-    }
-
-    #[inline]
-    fn loaded_at(&self, i: usize) -> &[u32] {
-        &self.loaded[self.loaded_start[i] as usize..self.loaded_start[i + 1] as usize]
     }
 
     #[inline]
@@ -853,58 +839,38 @@ impl MeshTables {
         let (zs, ze) = self.candidate_zone();
         let (a, e) = (zs - reach, ze + reach);
         let g_phase = phase * self.base_pitch;
-        // the lengths of every point in the zone (a point's length matters at a step end where
-        // it is unloaded: its line load is interpolated from the other end); loads 0 for now
+        let mut sum = 0.0;
         for p in 0..ps {
             let q = if wrap { p + 1 } else { p };
             for k in 0..ns {
                 let idx = p * ns + k;
                 let g = g0[idx] + g_phase;
-                loads[idx] = 0.0;
                 if g < a || g > e {
+                    loads[idx] = 0.0;
                     lengths[idx] = 0.0;
                     continue;
                 }
+                let lo0 = (1.0 - s) * l00[idx] + s * l01[idx];
                 let le0 = (1.0 - s) * e00[idx] + s * e01[idx];
-                lengths[idx] = if t == 0.0 {
-                    le0 + 0.0
+                let (x, y) = if t == 0.0 {
+                    (lo0 + 0.0, le0 + 0.0)
                 } else {
-                    let le1 = if q < ps {
+                    let (lo1, le1) = if q < ps {
                         let jdx = q * ns + k;
-                        (1.0 - s) * e10[jdx] + s * e11[jdx]
+                        (
+                            (1.0 - s) * l10[jdx] + s * l11[jdx],
+                            (1.0 - s) * e10[jdx] + s * e11[jdx],
+                        )
                     } else {
-                        0.0
+                        (0.0, 0.0)
                     };
-                    (1.0 - t) * le0 + t * le1
+                    ((1.0 - t) * lo0 + t * lo1, (1.0 - t) * le0 + t * le1)
                 };
+                loads[idx] = x;
+                lengths[idx] = y;
+                sum += x;
             }
         }
-        // the loads of the points with a load entry at a bracketing position, in ascending
-        // order (every other point interpolates to +0.0, which adds nothing to the sum)
-        let live = self.live_points();
-        let shift = if wrap { ns } else { 0 };
-        let next: &[u32] = if t == 0.0 { &[] } else { live.loaded_at(i1) };
-        let mut sum = 0.0;
-        for_each_union(live.loaded_at(i0), next, shift, |idx| {
-            let g = g0[idx] + g_phase;
-            if g < a || g > e {
-                return;
-            }
-            let lo0 = (1.0 - s) * l00[idx] + s * l01[idx];
-            let x = if t == 0.0 {
-                lo0 + 0.0
-            } else {
-                let jdx = idx + shift;
-                let lo1 = if jdx < m {
-                    (1.0 - s) * l10[jdx] + s * l11[jdx]
-                } else {
-                    0.0
-                };
-                (1.0 - t) * lo0 + t * lo1
-            };
-            loads[idx] = x;
-            sum += x;
-        });
         sum
     }
 

@@ -147,48 +147,73 @@ struct TwinPlan {
 
 impl TwinPlan {
     fn of(schedule: &[Vec<Crossing>]) -> TwinPlan {
-        let mut plan = TwinPlan {
-            steps: Vec::with_capacity(schedule.len()),
-            twins: Vec::new(),
-            singles: Vec::new(),
-        };
+        let n: usize = schedule.iter().map(Vec::len).sum();
+        let longest = schedule.iter().map(Vec::len).max().unwrap_or(0);
+        // the twins of each step (indices into it), then exact buffers
+        let mut twins_of: Vec<Vec<(usize, usize)>> = Vec::with_capacity(schedule.len());
+        let mut nodes: Vec<(u8, u32)> = Vec::with_capacity(longest);
+        let mut wheel: Vec<(u32, u32, u64, usize)> = Vec::with_capacity(longest);
+        let mut pinion: Vec<(u32, u32, u64, usize)> = Vec::with_capacity(longest);
+        let mut n_twins = 0;
         for cs in schedule {
-            let (t0, s0) = (plan.twins.len() as u32, plan.singles.len() as u32);
             let key = |c: &Crossing| (c.old, c.new, c.frac.to_bits());
-            let mut nodes: Vec<(u8, u32)> = cs.iter().map(|c| (c.gear, c.node)).collect();
+            nodes.clear();
+            nodes.extend(cs.iter().map(|c| (c.gear, c.node)));
             nodes.sort_unstable();
             let unique = nodes.windows(2).all(|w| w[0] != w[1]);
-            // wheel crossings by key, to pair the pinion crossings with
-            let mut wheel: Vec<(u32, u32, u64, usize)> = cs
-                .iter()
-                .enumerate()
-                .filter(|(_, c)| c.gear == 1)
-                .map(|(i, c)| {
-                    let (a, b, f) = key(c);
-                    (a, b, f, i)
-                })
-                .collect();
+            wheel.clear();
+            wheel.extend(cs.iter().enumerate().filter(|(_, c)| c.gear == 1).map(|(i, c)| {
+                let (a, b, f) = key(c);
+                (a, b, f, i)
+            }));
             wheel.sort_unstable();
-            let mut used = vec![false; cs.len()];
-            if unique {
+            // a point crosses a node once: keys repeat within a gear only if two nodes share a
+            // position (then nothing is paired)
+            let keys_unique = |v: &[(u32, u32, u64, usize)]| {
+                v.windows(2).all(|w| (w[0].0, w[0].1, w[0].2) != (w[1].0, w[1].1, w[1].2))
+            };
+            pinion.clear();
+            pinion.extend(cs.iter().enumerate().filter(|(_, c)| c.gear == 0).map(|(i, c)| {
+                let (a, b, f) = key(c);
+                (a, b, f, i)
+            }));
+            pinion.sort_unstable();
+            let wheel_keys_unique = keys_unique(&wheel) && keys_unique(&pinion);
+            let mut twins = Vec::new();
+            if unique && wheel_keys_unique {
                 for (i, c) in cs.iter().enumerate().filter(|(_, c)| c.gear == 0) {
                     let (a, b, f) = key(c);
                     let at = wheel.partition_point(|w| (w.0, w.1, w.2) < (a, b, f));
-                    let Some(&(wa, wb, wf, wi)) = wheel.get(at) else {
-                        continue;
-                    };
-                    if (wa, wb, wf) != (a, b, f) || used[wi] {
-                        continue;
+                    if let Some(&(wa, wb, wf, wi)) = wheel.get(at) {
+                        if (wa, wb, wf) == (a, b, f) {
+                            twins.push((i, wi));
+                        }
                     }
-                    used[i] = true;
-                    used[wi] = true;
-                    plan.twins.push(TwinCrossing {
-                        old: c.old,
-                        new: c.new,
-                        frac: c.frac,
-                        node: [c.node, cs[wi].node],
-                    });
                 }
+            }
+            n_twins += twins.len();
+            twins_of.push(twins);
+        }
+        let mut plan = TwinPlan {
+            steps: Vec::with_capacity(schedule.len()),
+            twins: Vec::with_capacity(n_twins),
+            singles: Vec::with_capacity(n - 2 * n_twins),
+        };
+        let mut used = Vec::with_capacity(longest);
+        for (cs, twins) in schedule.iter().zip(&twins_of) {
+            let (t0, s0) = (plan.twins.len() as u32, plan.singles.len() as u32);
+            used.clear();
+            used.resize(cs.len(), false);
+            for &(i, wi) in twins {
+                used[i] = true;
+                used[wi] = true;
+                let c = &cs[i];
+                plan.twins.push(TwinCrossing {
+                    old: c.old,
+                    new: c.new,
+                    frac: c.frac,
+                    node: [c.node, cs[wi].node],
+                });
             }
             plan.singles
                 .extend(cs.iter().zip(&used).filter(|(_, u)| !**u).map(|(c, _)| *c));
@@ -199,8 +224,6 @@ impl TwinPlan {
                 plan.singles.len() as u32,
             ]);
         }
-        plan.twins.shrink_to_fit();
-        plan.singles.shrink_to_fit();
         plan
     }
 }
