@@ -1062,6 +1062,77 @@ pub fn peak_to_peak(curve: &[f64]) -> f64 {
 mod tests {
     use super::*;
 
+    /// Σ (1 − c)·F over every point, in index order: [`MeshTables::lever_deficit`] as a pass
+    /// over all points (the reference of its per-position lever lists).
+    fn lever_deficit_all_points(t: &MeshTables, phase: f64, force: f64, out: &[f64]) -> f64 {
+        let nl = t.load_levels.len();
+        let (ps, ns) = (t.pairs, t.slices);
+        let m = ps * ns;
+        let (i0, i1, tt, wrap) = phase_bracket(t.positions, phase_fraction(phase));
+        let (j, s, j1) = t.clamped_load_bracket(force);
+        let (c0, c1) = (&t.levers[i0 * m..(i0 + 1) * m], &t.levers[i1 * m..(i1 + 1) * m]);
+        let v = &t.loads;
+        let mut deficit = 0.0;
+        for p in 0..ps {
+            let q = if wrap { p + 1 } else { p };
+            for k in 0..ns {
+                let idx = p * ns + k;
+                if out[idx] == 0.0 {
+                    continue;
+                }
+                let jdx = q * ns + k;
+                let d0 = 1.0 - c0[idx];
+                let d1 = if q < ps { 1.0 - c1[jdx] } else { 0.0 };
+                if d0 == 0.0 && d1 == 0.0 {
+                    continue;
+                }
+                let lo0 = (1.0 - s) * v[(i0 * nl + j) * m + idx] + s * v[(i0 * nl + j1) * m + idx];
+                let lo1 = if q < ps {
+                    (1.0 - s) * v[(i1 * nl + j) * m + jdx] + s * v[(i1 * nl + j1) * m + jdx]
+                } else {
+                    0.0
+                };
+                deficit += (1.0 - tt) * d0 * lo0 + tt * d1 * lo1;
+            }
+        }
+        deficit
+    }
+
+    /// The lever deficit from the per-position lists of points with c ≠ 1 is the pass over all
+    /// points bit for bit, at phases on and between the positions (the wrap included) and forces
+    /// below, inside and above the load levels.
+    #[test]
+    fn lever_lists_give_the_deficit_of_all_points() {
+        let mut p = Params::preset("yuan2025").unwrap();
+        for (n, v) in [
+            ("n_profile", 30.0),
+            ("n_face", 8.0),
+            ("mesh_positions", 32.0),
+            ("load_levels", 6.0),
+        ] {
+            p.set(n, v).unwrap();
+        }
+        let geo = PairGeometry::new(&p).unwrap();
+        let surfaces = Surfaces::new(&p, &geo).unwrap();
+        let t = MeshTables::build(&p, &geo, &surfaces).unwrap();
+        assert!(!t.levers.is_empty(), "the preset has tip edge contacts with c ≠ 1");
+        let m = t.pairs * t.slices;
+        let (mut loads, mut lengths) = (vec![0.0; m + 1], vec![0.0; m + 1]);
+        let top = *t.load_levels.last().unwrap();
+        let mut nonzero = 0;
+        for i in 0..4 * t.positions {
+            let phase = i as f64 / (4 * t.positions) as f64 + if i % 3 == 0 { 0.0 } else { 1e-3 };
+            for force in [0.3 * t.load_levels[0], 0.5 * top, 0.77 * top, 1.3 * top] {
+                t.point_loads_lengths(phase, force, &mut loads, &mut lengths);
+                let got = t.lever_deficit(phase, force, &loads);
+                let want = lever_deficit_all_points(&t, phase, force, &loads);
+                assert_eq!(got.to_bits(), want.to_bits(), "phase {phase}, force {force}");
+                nonzero += (got != 0.0) as usize;
+            }
+        }
+        assert!(nonzero > 20, "{nonzero} non-zero deficits");
+    }
+
     #[test]
     fn harmonics_of_pure_cosine() {
         let c: Vec<f64> = (0..64)

@@ -943,6 +943,65 @@ impl WearModel {
         reached
     }
 
+    /// The rig schedule's crossings of step `s_old` booked one by one in the schedule's order
+    /// (the evaluation the twin plan replaces): the reference of [`TwinPlan`] in the tests.
+    #[cfg(test)]
+    fn book_schedule_direct(
+        &mut self,
+        surfaces: &mut Surfaces,
+        s_old: usize,
+        rows: [&[f64]; 4],
+        sp: &SpeedPowers,
+        k0: f64,
+        weights: [f64; 2],
+        threshold: f64,
+    ) -> bool {
+        let [loads_old, loads_new, lengths_old, lengths_new] = rows;
+        let mut reached = false;
+        for c in &self.schedule[s_old] {
+            let l0 = loads_old[c.old as usize];
+            let l1 = loads_new[c.new as usize];
+            let f = l0 + (l1 - l0) * c.frac;
+            if !(f > 0.0) {
+                continue;
+            }
+            self.crossings += 1;
+            let idx = c.node as usize;
+            let (nodes, grid) = if c.gear == 0 {
+                (&mut self.pinion, &mut surfaces.pinion)
+            } else {
+                (&mut self.wheel, &mut surfaces.wheel)
+            };
+            let (b0, b1) = (lengths_old[c.old as usize], lengths_new[c.new as usize]);
+            let len = b0 + (b1 - b0) * c.frac;
+            if !(len > 0.0) {
+                continue;
+            }
+            let w = f * self.cos_bb / len;
+            let cw = nodes.c_w[idx];
+            let nc = NodeConstants {
+                slide: nodes.slide[idx],
+                c_p: nodes.c_p[idx],
+                c_a: nodes.c_a[idx],
+                c_f: nodes.c_f[idx],
+            };
+            let ps = if w > cw * sp.w_boundary {
+                passage_with_coefficient(&nc, w, k0)
+            } else if w <= cw * sp.w_full_film {
+                passage_with_coefficient(&nc, w, 0.0)
+            } else {
+                passage(&nc, w, sp.omega07, k0)
+            };
+            nodes.stress[idx] = ps.stress;
+            nodes.sliding[idx] = ps.sliding;
+            nodes.coefficient[idx] = ps.coefficient;
+            let wv = grid.wear[idx] + ps.depth * weights[c.gear as usize];
+            grid.wear[idx] = wv;
+            reached |= wv - grid.wear_applied[idx] >= threshold;
+        }
+        reached
+    }
+
     /// The tip edge bookings of the step from `s_old` evaluated directly ([`EdgeZone::book`] of
     /// each point's motion): the reference of [`EdgePlan`] in the tests.
     #[cfg(test)]
@@ -1667,6 +1726,66 @@ mod tests {
         let plan = a.edge_plan.0.as_deref().unwrap();
         assert_eq!(plan.pairs, pairs);
         assert!(plan.events.iter().any(|e| e.idx == crate::wear_edge::ARC_EVENT));
+    }
+
+    /// A whole rig step from the plans ([`WearModel::accumulate_step`]: twin plan and edge plan)
+    /// books what the schedule booked crossing by crossing plus the direct edge evaluation, bit
+    /// for bit, in every regime of the film (speeds from 1 to 1e7 rad/s).
+    #[test]
+    fn rig_step_from_the_plans_books_what_the_schedule_books() {
+        let mut p = Params::preset("yuan2025").unwrap();
+        for (n, v) in [("n_profile", 30.0), ("n_face", 8.0), ("steps_per_mesh", 32.0)] {
+            p.set(n, v).unwrap();
+        }
+        let geo = PairGeometry::new(&p).unwrap();
+        let surfaces = Surfaces::new(&p, &geo).unwrap();
+        let model = WearModel::new(&p, &geo, &surfaces);
+        let plan = model.twin_plan.0.as_deref().unwrap();
+        assert!(!plan.twins.is_empty(), "the preset's pinion and wheel nodes pair up");
+        let nf = model.g0.len();
+        let m = geo.pair_slots() * nf + 1;
+        let mut x = 0.1732f64;
+        let mut rand = move || {
+            x = (x * 997.0 + 0.4321).fract();
+            x
+        };
+        let (mut a, mut b) = (model.clone(), model.clone());
+        let (mut sa, mut sb) = (surfaces.clone(), surfaces.clone());
+        let (k0, acc, threshold) = (p.wear.boundary_coefficient, 1e3, 1e-9);
+        let weights = [acc / model.pinion.teeth, acc / model.wheel.teeth];
+        for omega in [1.0, 30.0, 104.7, 3e3, 1e5, 1e7] {
+            for s_old in 0..model.steps_per_mesh {
+                let mut row = |scale: f64, zero: f64| -> Vec<f64> {
+                    let mut v: Vec<f64> = (0..m)
+                        .map(|_| if rand() < zero { 0.0 } else { scale * rand() })
+                        .collect();
+                    v[m - 1] = 0.0;
+                    v
+                };
+                let (lo, ln) = (row(2e3, 0.3), row(2e3, 0.3));
+                let (eo, en) = (row(2e-3, 0.1), row(2e-3, 0.1));
+                let ra = a.accumulate_step(
+                    &mut sa, s_old, &lo, &ln, &eo, &en, omega, k0, acc, threshold,
+                );
+                let sp = SpeedPowers::new(omega);
+                let rows = [&lo[..], &ln[..], &eo[..], &en[..]];
+                let mut rb =
+                    b.book_schedule_direct(&mut sb, s_old, rows, &sp, k0, weights, threshold);
+                let est = EdgeStep {
+                    omega07: sp.omega07,
+                    k0,
+                    threshold,
+                    weights,
+                    cos_bb: b.cos_bb,
+                };
+                rb |= b.book_edges_direct(&mut sb, s_old, rows, &est);
+                assert_eq!(ra, rb, "omega {omega}, step {s_old}");
+            }
+            let same = serde_json::to_string(&(&a, &sa)).unwrap()
+                == serde_json::to_string(&(&b, &sb)).unwrap();
+            assert!(same, "omega {omega}: the plans and the schedule book differently");
+        }
+        assert!(a.crossings > 10_000, "{} crossings", a.crossings);
     }
 
     /// The nodes the two passes of the sweep visit for one point.
