@@ -839,6 +839,20 @@ impl MeshTables {
         let (zs, ze) = self.candidate_zone();
         let (a, e) = (zs - reach, ze + reach);
         let g_phase = phase * self.base_pitch;
+        if t == 0.0 {
+            // on a tabulated position: a pass without branches (vectorizable), then the sum in
+            // index order (an out-of-zone point's +0.0 adds nothing)
+            let (l00, l01, e00, e01) = (&l00[..m], &l01[..m], &e00[..m], &e01[..m]);
+            for idx in 0..m {
+                let g = g0[idx] + g_phase;
+                let inside = !(g < a || g > e);
+                let x = ((1.0 - s) * l00[idx] + s * l01[idx]) + 0.0;
+                let y = ((1.0 - s) * e00[idx] + s * e01[idx]) + 0.0;
+                loads[idx] = if inside { x } else { 0.0 };
+                lengths[idx] = if inside { y } else { 0.0 };
+            }
+            return loads.iter().fold(0.0, |sum, &x| sum + x);
+        }
         let mut sum = 0.0;
         for p in 0..ps {
             let q = if wrap { p + 1 } else { p };
