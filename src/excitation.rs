@@ -1084,7 +1084,10 @@ mod tests {
         let m = ps * ns;
         let (i0, i1, tt, wrap) = phase_bracket(t.positions, phase_fraction(phase));
         let (j, s, j1) = t.clamped_load_bracket(force);
-        let (c0, c1) = (&t.levers[i0 * m..(i0 + 1) * m], &t.levers[i1 * m..(i1 + 1) * m]);
+        let (c0, c1) = (
+            &t.levers[i0 * m..(i0 + 1) * m],
+            &t.levers[i1 * m..(i1 + 1) * m],
+        );
         let v = &t.loads;
         let mut deficit = 0.0;
         for p in 0..ps {
@@ -1129,7 +1132,10 @@ mod tests {
         let geo = PairGeometry::new(&p).unwrap();
         let surfaces = Surfaces::new(&p, &geo).unwrap();
         let t = MeshTables::build(&p, &geo, &surfaces).unwrap();
-        assert!(!t.levers.is_empty(), "the preset has tip edge contacts with c ≠ 1");
+        assert!(
+            !t.levers.is_empty(),
+            "the preset has tip edge contacts with c ≠ 1"
+        );
         let m = t.pairs * t.slices;
         let (mut loads, mut lengths) = (vec![0.0; m + 1], vec![0.0; m + 1]);
         let top = *t.load_levels.last().unwrap();
@@ -1140,7 +1146,11 @@ mod tests {
                 t.point_loads_lengths(phase, force, &mut loads, &mut lengths);
                 let got = t.lever_deficit(phase, force, &loads);
                 let want = lever_deficit_all_points(&t, phase, force, &loads);
-                assert_eq!(got.to_bits(), want.to_bits(), "phase {phase}, force {force}");
+                assert_eq!(
+                    got.to_bits(),
+                    want.to_bits(),
+                    "phase {phase}, force {force}"
+                );
                 nonzero += (got != 0.0) as usize;
             }
         }

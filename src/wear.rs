@@ -30,8 +30,8 @@ use crate::tribology as tri;
 use crate::wear_edge::{
     EdgeEvent, EdgeStep, EdgeZone, LatestFields, PlannedStep, PointMotion, book_all,
 };
-use std::sync::Arc;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Per-node constants and the latest-passage fields of one gear's flank grid.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -162,21 +162,32 @@ impl TwinPlan {
             nodes.sort_unstable();
             let unique = nodes.windows(2).all(|w| w[0] != w[1]);
             wheel.clear();
-            wheel.extend(cs.iter().enumerate().filter(|(_, c)| c.gear == 1).map(|(i, c)| {
-                let (a, b, f) = key(c);
-                (a, b, f, i)
-            }));
+            wheel.extend(
+                cs.iter()
+                    .enumerate()
+                    .filter(|(_, c)| c.gear == 1)
+                    .map(|(i, c)| {
+                        let (a, b, f) = key(c);
+                        (a, b, f, i)
+                    }),
+            );
             wheel.sort_unstable();
             // a point crosses a node once: keys repeat within a gear only if two nodes share a
             // position (then nothing is paired)
             let keys_unique = |v: &[(u32, u32, u64, usize)]| {
-                v.windows(2).all(|w| (w[0].0, w[0].1, w[0].2) != (w[1].0, w[1].1, w[1].2))
+                v.windows(2)
+                    .all(|w| (w[0].0, w[0].1, w[0].2) != (w[1].0, w[1].1, w[1].2))
             };
             pinion.clear();
-            pinion.extend(cs.iter().enumerate().filter(|(_, c)| c.gear == 0).map(|(i, c)| {
-                let (a, b, f) = key(c);
-                (a, b, f, i)
-            }));
+            pinion.extend(
+                cs.iter()
+                    .enumerate()
+                    .filter(|(_, c)| c.gear == 0)
+                    .map(|(i, c)| {
+                        let (a, b, f) = key(c);
+                        (a, b, f, i)
+                    }),
+            );
             pinion.sort_unstable();
             let wheel_keys_unique = keys_unique(&wheel) && keys_unique(&pinion);
             let mut twins = Vec::new();
@@ -217,12 +228,8 @@ impl TwinPlan {
             }
             plan.singles
                 .extend(cs.iter().zip(&used).filter(|(_, u)| !**u).map(|(c, _)| *c));
-            plan.steps.push([
-                t0,
-                plan.twins.len() as u32,
-                s0,
-                plan.singles.len() as u32,
-            ]);
+            plan.steps
+                .push([t0, plan.twins.len() as u32, s0, plan.singles.len() as u32]);
         }
         plan
     }
@@ -864,7 +871,12 @@ impl WearModel {
             // the tip edge contacts of the step, booked where they are, from the edge plan
             let nf = self.g0.len();
             let pairs = (loads_old.len() - 1) / nf;
-            if !self.edge_plan.0.as_ref().is_some_and(|pl| pl.pairs == pairs) {
+            if !self
+                .edge_plan
+                .0
+                .as_ref()
+                .is_some_and(|pl| pl.pairs == pairs)
+            {
                 // after a restore (the plan is derived data, not state)
                 let plan = self.build_edge_plan(surfaces, pairs);
                 self.edge_plan = EdgePlanCache(Some(Arc::new(plan)));
@@ -1663,7 +1675,11 @@ mod tests {
     #[test]
     fn edge_plan_books_what_the_direct_evaluation_books() {
         let mut p = Params::preset("yuan2025").unwrap();
-        for (n, v) in [("n_profile", 30.0), ("n_face", 8.0), ("steps_per_mesh", 32.0)] {
+        for (n, v) in [
+            ("n_profile", 30.0),
+            ("n_face", 8.0),
+            ("steps_per_mesh", 32.0),
+        ] {
             p.set(n, v).unwrap();
         }
         let geo = PairGeometry::new(&p).unwrap();
@@ -1719,13 +1735,20 @@ mod tests {
             // JSON keeps every bit of every number (and the sign of zeros)
             let same = serde_json::to_string(&(&a, &sa)).unwrap()
                 == serde_json::to_string(&(&b, &sb)).unwrap();
-            assert!(same, "round {round}: the planned and direct bookings differ");
+            assert!(
+                same,
+                "round {round}: the planned and direct bookings differ"
+            );
             booked = a.crossings;
         }
         assert!(booked > 1000, "{booked} edge bookings");
         let plan = a.edge_plan.0.as_deref().unwrap();
         assert_eq!(plan.pairs, pairs);
-        assert!(plan.events.iter().any(|e| e.idx == crate::wear_edge::ARC_EVENT));
+        assert!(
+            plan.events
+                .iter()
+                .any(|e| e.idx == crate::wear_edge::ARC_EVENT)
+        );
     }
 
     /// A whole rig step from the plans ([`WearModel::accumulate_step`]: twin plan and edge plan)
@@ -1734,14 +1757,21 @@ mod tests {
     #[test]
     fn rig_step_from_the_plans_books_what_the_schedule_books() {
         let mut p = Params::preset("yuan2025").unwrap();
-        for (n, v) in [("n_profile", 30.0), ("n_face", 8.0), ("steps_per_mesh", 32.0)] {
+        for (n, v) in [
+            ("n_profile", 30.0),
+            ("n_face", 8.0),
+            ("steps_per_mesh", 32.0),
+        ] {
             p.set(n, v).unwrap();
         }
         let geo = PairGeometry::new(&p).unwrap();
         let surfaces = Surfaces::new(&p, &geo).unwrap();
         let model = WearModel::new(&p, &geo, &surfaces);
         let plan = model.twin_plan.0.as_deref().unwrap();
-        assert!(!plan.twins.is_empty(), "the preset's pinion and wheel nodes pair up");
+        assert!(
+            !plan.twins.is_empty(),
+            "the preset's pinion and wheel nodes pair up"
+        );
         let nf = model.g0.len();
         let m = geo.pair_slots() * nf + 1;
         let mut x = 0.1732f64;
@@ -1783,7 +1813,10 @@ mod tests {
             }
             let same = serde_json::to_string(&(&a, &sa)).unwrap()
                 == serde_json::to_string(&(&b, &sb)).unwrap();
-            assert!(same, "omega {omega}: the plans and the schedule book differently");
+            assert!(
+                same,
+                "omega {omega}: the plans and the schedule book differently"
+            );
         }
         assert!(a.crossings > 10_000, "{} crossings", a.crossings);
     }
