@@ -756,6 +756,9 @@ impl WearModel {
 
     /// Rebuild the node constants after a surface update, keeping the latest-passage fields.
     pub fn rebuild(&mut self, p: &Params, geo: &PairGeometry, s: &Surfaces) {
+        // the derived plans are rebuilt: free the old ones first (lower peak memory)
+        self.edge_plan = EdgePlanCache(None);
+        self.twin_plan = TwinPlanCache(None);
         let mut fresh = WearModel::new(p, geo, s);
         std::mem::swap(&mut fresh.pinion.stress, &mut self.pinion.stress);
         std::mem::swap(&mut fresh.pinion.sliding, &mut self.pinion.sliding);
