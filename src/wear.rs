@@ -961,6 +961,7 @@ impl WearModel {
     /// The rig schedule's crossings of step `s_old` booked one by one in the schedule's order
     /// (the evaluation the twin plan replaces): the reference of [`TwinPlan`] in the tests.
     #[cfg(test)]
+    #[allow(clippy::too_many_arguments)]
     fn book_schedule_direct(
         &mut self,
         surfaces: &mut Surfaces,
