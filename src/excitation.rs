@@ -74,6 +74,56 @@ pub struct MeshTables {
     /// flank, `edge`). Empty (κ = 1) for tables without it.
     #[serde(default)]
     pub wheel_lever: Vec<f64>,
+    /// The points with a lever factor c ≠ 1 at each position (derived from `levers` on first
+    /// use; not part of the value: tables are not modified in place after they are used).
+    pub live: LiveCache,
+}
+
+/// The live points of the tables (see [`LivePoints`]), built once on first use.
+#[derive(Clone, Debug, Default)]
+pub struct LiveCache(std::sync::OnceLock<LivePoints>);
+
+impl PartialEq for LiveCache {
+    /// Derived data: any two compare equal (the tables' value is in their other fields).
+    fn eq(&self, _: &LiveCache) -> bool {
+        true
+    }
+}
+
+/// Per position i, the ascending point indices idx = p·slices + k with a lever factor c ≠ 1
+/// (the only points in [`MeshTables::lever_deficit`]'s sum): `levered[start[i]..start[i + 1]]`.
+#[derive(Clone, Debug, Default)]
+pub struct LivePoints {
+    levered_start: Vec<u32>,
+    levered: Vec<u32>,
+}
+
+impl LivePoints {
+    fn of(t: &MeshTables) -> LivePoints {
+        let (n, m) = (t.positions, t.pairs * t.slices);
+        let levers_ok = t.levers.len() == n * m;
+        let levered = |i: usize, idx: usize| levers_ok && t.levers[i * m + idx] != 1.0;
+        // the exact size first (no growth of the buffer)
+        let count = (0..n)
+            .map(|i| (0..m).filter(|&idx| levered(i, idx)).count())
+            .sum();
+        let mut lp = LivePoints {
+            levered_start: Vec::with_capacity(n + 1),
+            levered: Vec::with_capacity(count),
+        };
+        lp.levered_start.push(0);
+        for i in 0..n {
+            lp.levered
+                .extend((0..m).filter(|&idx| levered(i, idx)).map(|idx| idx as u32));
+            lp.levered_start.push(lp.levered.len() as u32);
+        }
+        lp
+    }
+
+    #[inline]
+    fn levered_at(&self, i: usize) -> &[u32] {
+        &self.levered[self.levered_start[i] as usize..self.levered_start[i + 1] as usize]
+    }
 }
 
 /// The serialized form of [`MeshTables`]: the same fields, `lengths` with the index of `loads`
@@ -144,6 +194,7 @@ impl From<MeshTablesWire> for MeshTables {
             candidate_end: w.candidate_end,
             levers: w.levers,
             wheel_lever: w.wheel_lever,
+            live: LiveCache::default(),
         }
     }
 }
@@ -211,6 +262,23 @@ pub fn phase_bracket(positions: usize, phase: f64) -> (usize, usize, f64, bool) 
         (i, 0, t, true)
     } else {
         (i, i + 1, t, false)
+    }
+}
+
+/// Calls `f(idx)` once for every index of the ascending lists `a` and `b − shift` (the entries
+/// of `b` below `shift` dropped), in ascending order.
+#[inline(always)]
+fn for_each_union(a: &[u32], b: &[u32], shift: usize, mut f: impl FnMut(usize)) {
+    let shift = shift as u32;
+    let b = &b[b.partition_point(|&x| x < shift)..];
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        let x = a.get(i).copied().unwrap_or(u32::MAX);
+        let y = b.get(j).map_or(u32::MAX, |&y| y - shift);
+        let idx = x.min(y);
+        i += (x == idx) as usize;
+        j += (y == idx) as usize;
+        f(idx as usize);
     }
 }
 
@@ -573,6 +641,7 @@ impl MeshTables {
             candidate_start: geo.candidates().0,
             candidate_end: geo.candidates().1,
             wheel_lever: vec![],
+            live: LiveCache::default(),
         }
     }
 
@@ -770,6 +839,20 @@ impl MeshTables {
         let (zs, ze) = self.candidate_zone();
         let (a, e) = (zs - reach, ze + reach);
         let g_phase = phase * self.base_pitch;
+        if t == 0.0 {
+            // on a tabulated position: a pass without branches (vectorizable), then the sum in
+            // index order (an out-of-zone point's +0.0 adds nothing)
+            let (l00, l01, e00, e01) = (&l00[..m], &l01[..m], &e00[..m], &e01[..m]);
+            for idx in 0..m {
+                let g = g0[idx] + g_phase;
+                let inside = !(g < a || g > e);
+                let x = ((1.0 - s) * l00[idx] + s * l01[idx]) + 0.0;
+                let y = ((1.0 - s) * e00[idx] + s * e01[idx]) + 0.0;
+                loads[idx] = if inside { x } else { 0.0 };
+                lengths[idx] = if inside { y } else { 0.0 };
+            }
+            return loads.iter().fold(0.0, |sum, &x| sum + x);
+        }
         let mut sum = 0.0;
         for p in 0..ps {
             let q = if wrap { p + 1 } else { p };
@@ -828,29 +911,29 @@ impl MeshTables {
             (i1 * nl + j) * m,
             (i1 * nl + j1) * m,
         );
+        // only points with c ≠ 1 at either bracketing position contribute (d0 or d1 ≠ 0), in
+        // ascending order as in a pass over all points
+        let live = self.live_points();
+        let shift = if wrap { ns } else { 0 };
         let mut deficit = 0.0;
-        for p in 0..ps {
-            let q = if wrap { p + 1 } else { p };
-            for k in 0..ns {
-                let idx = p * ns + k;
-                if out[idx] == 0.0 {
-                    continue; // outside the zone (or unloaded): no share in Σ F either
-                }
-                let jdx = q * ns + k;
-                let d0 = 1.0 - c0[idx];
-                let d1 = if q < ps { 1.0 - c1[jdx] } else { 0.0 };
-                if d0 == 0.0 && d1 == 0.0 {
-                    continue;
-                }
-                let lo0 = (1.0 - s) * v[b00 + idx] + s * v[b01 + idx];
-                let lo1 = if q < ps {
-                    (1.0 - s) * v[b10 + jdx] + s * v[b11 + jdx]
-                } else {
-                    0.0
-                };
-                deficit += (1.0 - t) * d0 * lo0 + t * d1 * lo1;
+        for_each_union(live.levered_at(i0), live.levered_at(i1), shift, |idx| {
+            if out[idx] == 0.0 {
+                return; // outside the zone (or unloaded): no share in Σ F either
             }
-        }
+            let jdx = idx + shift;
+            let d0 = 1.0 - c0[idx];
+            let d1 = if jdx < m { 1.0 - c1[jdx] } else { 0.0 };
+            if d0 == 0.0 && d1 == 0.0 {
+                return;
+            }
+            let lo0 = (1.0 - s) * v[b00 + idx] + s * v[b01 + idx];
+            let lo1 = if jdx < m {
+                (1.0 - s) * v[b10 + jdx] + s * v[b11 + jdx]
+            } else {
+                0.0
+            };
+            deficit += (1.0 - t) * d0 * lo0 + t * d1 * lo1;
+        });
         deficit
     }
 
@@ -917,6 +1000,12 @@ impl MeshTables {
             }
         }
         sum
+    }
+
+    /// The live points of the tables ([`LivePoints`], built on the first call).
+    #[inline]
+    fn live_points(&self) -> &LivePoints {
+        self.live.0.get_or_init(|| LivePoints::of(self))
     }
 
     /// True when `lengths` holds one row per position (not empty: tables serialized before the
@@ -986,6 +1075,87 @@ pub fn peak_to_peak(curve: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Σ (1 − c)·F over every point, in index order: [`MeshTables::lever_deficit`] as a pass
+    /// over all points (the reference of its per-position lever lists).
+    fn lever_deficit_all_points(t: &MeshTables, phase: f64, force: f64, out: &[f64]) -> f64 {
+        let nl = t.load_levels.len();
+        let (ps, ns) = (t.pairs, t.slices);
+        let m = ps * ns;
+        let (i0, i1, tt, wrap) = phase_bracket(t.positions, phase_fraction(phase));
+        let (j, s, j1) = t.clamped_load_bracket(force);
+        let (c0, c1) = (
+            &t.levers[i0 * m..(i0 + 1) * m],
+            &t.levers[i1 * m..(i1 + 1) * m],
+        );
+        let v = &t.loads;
+        let mut deficit = 0.0;
+        for p in 0..ps {
+            let q = if wrap { p + 1 } else { p };
+            for k in 0..ns {
+                let idx = p * ns + k;
+                if out[idx] == 0.0 {
+                    continue;
+                }
+                let jdx = q * ns + k;
+                let d0 = 1.0 - c0[idx];
+                let d1 = if q < ps { 1.0 - c1[jdx] } else { 0.0 };
+                if d0 == 0.0 && d1 == 0.0 {
+                    continue;
+                }
+                let lo0 = (1.0 - s) * v[(i0 * nl + j) * m + idx] + s * v[(i0 * nl + j1) * m + idx];
+                let lo1 = if q < ps {
+                    (1.0 - s) * v[(i1 * nl + j) * m + jdx] + s * v[(i1 * nl + j1) * m + jdx]
+                } else {
+                    0.0
+                };
+                deficit += (1.0 - tt) * d0 * lo0 + tt * d1 * lo1;
+            }
+        }
+        deficit
+    }
+
+    /// The lever deficit from the per-position lists of points with c ≠ 1 is the pass over all
+    /// points bit for bit, at phases on and between the positions (the wrap included) and forces
+    /// below, inside and above the load levels.
+    #[test]
+    fn lever_lists_give_the_deficit_of_all_points() {
+        let mut p = Params::preset("yuan2025").unwrap();
+        for (n, v) in [
+            ("n_profile", 30.0),
+            ("n_face", 8.0),
+            ("mesh_positions", 32.0),
+            ("load_levels", 6.0),
+        ] {
+            p.set(n, v).unwrap();
+        }
+        let geo = PairGeometry::new(&p).unwrap();
+        let surfaces = Surfaces::new(&p, &geo).unwrap();
+        let t = MeshTables::build(&p, &geo, &surfaces).unwrap();
+        assert!(
+            !t.levers.is_empty(),
+            "the preset has tip edge contacts with c ≠ 1"
+        );
+        let m = t.pairs * t.slices;
+        let (mut loads, mut lengths) = (vec![0.0; m + 1], vec![0.0; m + 1]);
+        let top = *t.load_levels.last().unwrap();
+        let mut nonzero = 0;
+        for i in 0..4 * t.positions {
+            let phase = i as f64 / (4 * t.positions) as f64 + if i % 3 == 0 { 0.0 } else { 1e-3 };
+            for force in [0.3 * t.load_levels[0], 0.5 * top, 0.77 * top, 1.3 * top] {
+                t.point_loads_lengths(phase, force, &mut loads, &mut lengths);
+                let got = t.lever_deficit(phase, force, &loads);
+                let want = lever_deficit_all_points(&t, phase, force, &loads);
+                assert_eq!(
+                    got.to_bits(),
+                    want.to_bits(),
+                    "phase {phase}, force {force}"
+                );
+                nonzero += (got != 0.0) as usize;
+            }
+        }
+        assert!(nonzero > 20, "{nonzero} non-zero deficits");
+    }
 
     #[test]
     fn harmonics_of_pure_cosine() {

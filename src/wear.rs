@@ -27,8 +27,11 @@ use crate::geometry::PairGeometry;
 use crate::params::Params;
 use crate::surface::{FlankGrid, Surfaces};
 use crate::tribology as tri;
-use crate::wear_edge::{EdgeStep, EdgeZone, LatestFields, PointMotion, book_all};
+use crate::wear_edge::{
+    EdgeEvent, EdgeStep, EdgeZone, LatestFields, PlannedStep, PointMotion, book_all,
+};
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// Per-node constants and the latest-passage fields of one gear's flank grid.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
@@ -109,6 +112,177 @@ pub struct WearModel {
     /// The speed powers of the last speed seen (not state: recomputed after a restore).
     #[serde(skip)]
     powers: PowersCache,
+    /// The load-independent part of the tip edge bookings of every step index (derived from the
+    /// zones and the grids: built by [`WearModel::new`], rebuilt after a restore).
+    #[serde(skip)]
+    edge_plan: EdgePlanCache,
+    /// The `schedule` with the crossings of both gears' nodes at the same moment of the same
+    /// point merged (derived from `schedule`: built by [`WearModel::new`], rebuilt after a
+    /// restore).
+    #[serde(skip)]
+    twin_plan: TwinPlanCache,
+}
+
+/// Crossings of a pinion and a wheel node by one point at one moment (the same `old`, `new` and
+/// `frac` bit for bit): the load, length and line load are interpolated once for both.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct TwinCrossing {
+    old: u32,
+    new: u32,
+    frac: f64,
+    /// Field index of the pinion and of the wheel node.
+    node: [u32; 2],
+}
+
+/// The crossings of each step index as twins and single crossings. Within a step every node is
+/// crossed at most once (checked when built; otherwise all crossings stay single, in the
+/// schedule's order), so the order of the bookings does not change any value.
+#[derive(Clone, Debug, PartialEq)]
+struct TwinPlan {
+    /// Step s: `twins[steps[s][0]..steps[s][1]]`, `singles[steps[s][2]..steps[s][3]]`.
+    steps: Vec<[u32; 4]>,
+    twins: Vec<TwinCrossing>,
+    singles: Vec<Crossing>,
+}
+
+impl TwinPlan {
+    fn of(schedule: &[Vec<Crossing>]) -> TwinPlan {
+        let n: usize = schedule.iter().map(Vec::len).sum();
+        let longest = schedule.iter().map(Vec::len).max().unwrap_or(0);
+        // the twins of each step (indices into it), then exact buffers
+        let mut twins_of: Vec<Vec<(usize, usize)>> = Vec::with_capacity(schedule.len());
+        let mut nodes: Vec<(u8, u32)> = Vec::with_capacity(longest);
+        let mut wheel: Vec<(u32, u32, u64, usize)> = Vec::with_capacity(longest);
+        let mut pinion: Vec<(u32, u32, u64, usize)> = Vec::with_capacity(longest);
+        let mut n_twins = 0;
+        for cs in schedule {
+            let key = |c: &Crossing| (c.old, c.new, c.frac.to_bits());
+            nodes.clear();
+            nodes.extend(cs.iter().map(|c| (c.gear, c.node)));
+            nodes.sort_unstable();
+            let unique = nodes.windows(2).all(|w| w[0] != w[1]);
+            wheel.clear();
+            wheel.extend(
+                cs.iter()
+                    .enumerate()
+                    .filter(|(_, c)| c.gear == 1)
+                    .map(|(i, c)| {
+                        let (a, b, f) = key(c);
+                        (a, b, f, i)
+                    }),
+            );
+            wheel.sort_unstable();
+            // a point crosses a node once: keys repeat within a gear only if two nodes share a
+            // position (then nothing is paired)
+            let keys_unique = |v: &[(u32, u32, u64, usize)]| {
+                v.windows(2)
+                    .all(|w| (w[0].0, w[0].1, w[0].2) != (w[1].0, w[1].1, w[1].2))
+            };
+            pinion.clear();
+            pinion.extend(
+                cs.iter()
+                    .enumerate()
+                    .filter(|(_, c)| c.gear == 0)
+                    .map(|(i, c)| {
+                        let (a, b, f) = key(c);
+                        (a, b, f, i)
+                    }),
+            );
+            pinion.sort_unstable();
+            let wheel_keys_unique = keys_unique(&wheel) && keys_unique(&pinion);
+            let mut twins = Vec::new();
+            if unique && wheel_keys_unique {
+                for (i, c) in cs.iter().enumerate().filter(|(_, c)| c.gear == 0) {
+                    let (a, b, f) = key(c);
+                    let at = wheel.partition_point(|w| (w.0, w.1, w.2) < (a, b, f));
+                    if let Some(&(wa, wb, wf, wi)) = wheel.get(at) {
+                        if (wa, wb, wf) == (a, b, f) {
+                            twins.push((i, wi));
+                        }
+                    }
+                }
+            }
+            n_twins += twins.len();
+            twins_of.push(twins);
+        }
+        let mut plan = TwinPlan {
+            steps: Vec::with_capacity(schedule.len()),
+            twins: Vec::with_capacity(n_twins),
+            singles: Vec::with_capacity(n - 2 * n_twins),
+        };
+        let mut used = Vec::with_capacity(longest);
+        for (cs, twins) in schedule.iter().zip(&twins_of) {
+            let (t0, s0) = (plan.twins.len() as u32, plan.singles.len() as u32);
+            used.clear();
+            used.resize(cs.len(), false);
+            for &(i, wi) in twins {
+                used[i] = true;
+                used[wi] = true;
+                let c = &cs[i];
+                plan.twins.push(TwinCrossing {
+                    old: c.old,
+                    new: c.new,
+                    frac: c.frac,
+                    node: [c.node, cs[wi].node],
+                });
+            }
+            plan.singles
+                .extend(cs.iter().zip(&used).filter(|(_, u)| !**u).map(|(c, _)| *c));
+            plan.steps
+                .push([t0, plan.twins.len() as u32, s0, plan.singles.len() as u32]);
+        }
+        plan
+    }
+}
+
+/// The cached [`TwinPlan`] (derived data: any two compare equal).
+#[derive(Clone, Debug, Default)]
+struct TwinPlanCache(Option<Arc<TwinPlan>>);
+
+impl PartialEq for TwinPlanCache {
+    fn eq(&self, _: &TwinPlanCache) -> bool {
+        true
+    }
+}
+
+/// One contact point's planned edge booking in one zone (see [`EdgePlan`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct EdgePoint {
+    /// Load/length indices at the start and the end of the step (the slot shifts at the wrap).
+    old: u32,
+    new: u32,
+    zone: u32,
+    slice: u32,
+    /// Its events `events[start..end]`.
+    start: u32,
+    end: u32,
+}
+
+/// The tip edge bookings of the rig's forward drive, precomputed per step index within the mesh
+/// period: for each step the points (slot, slice) whose motion reaches a zone, in the order the
+/// direct evaluation books them (points by slot and slice, zones in order), and their
+/// [`EdgeEvent`]s. Only the load and length interpolation, the powers of w and the booking are
+/// left to the step.
+#[derive(Clone, Debug, PartialEq)]
+struct EdgePlan {
+    /// Slots the plan was built for.
+    pairs: usize,
+    /// Points of step index s: `points[steps[s].0..steps[s].1]`.
+    steps: Vec<(u32, u32)>,
+    points: Vec<EdgePoint>,
+    events: Vec<EdgeEvent>,
+    /// (ds, arc nodes) of each zone's edge arc ([`EdgeZone::arc_of`]).
+    arcs: Vec<(f64, usize)>,
+}
+
+/// The cached [`EdgePlan`] (derived data: not part of the model's value, any two compare equal).
+#[derive(Clone, Debug, Default)]
+struct EdgePlanCache(Option<Arc<EdgePlan>>);
+
+impl PartialEq for EdgePlanCache {
+    fn eq(&self, _: &EdgePlanCache) -> bool {
+        true
+    }
 }
 
 /// The cached [`SpeedPowers`]: not part of the model's value (any two compare equal).
@@ -290,15 +464,6 @@ fn fast_floor(x: f64) -> i64 {
 
 impl GearNodes {
     #[inline]
-    fn constants(&self, idx: usize) -> NodeConstants {
-        NodeConstants {
-            slide: self.slide[idx],
-            c_p: self.c_p[idx],
-            c_a: self.c_a[idx],
-            c_f: self.c_f[idx],
-        }
-    }
-    #[inline]
     fn profile_index(&self, j: usize) -> usize {
         if self.reversed {
             self.n_profile - 1 - j
@@ -423,6 +588,8 @@ impl WearModel {
             schedule: Vec::new(),
             zero_row,
             powers: PowersCache(None),
+            edge_plan: EdgePlanCache(None),
+            twin_plan: TwinPlanCache(None),
             edges: [1usize, 0]
                 .into_iter()
                 .filter_map(|g| EdgeZone::new(p, geo, s, g))
@@ -431,7 +598,105 @@ impl WearModel {
         w.schedule = (0..spm)
             .map(|s| w.build_schedule(s, geo.pair_slots()))
             .collect();
+        w.twin_plan = TwinPlanCache(Some(Arc::new(TwinPlan::of(&w.schedule))));
+        if !w.edges.is_empty() {
+            w.edge_plan = EdgePlanCache(Some(Arc::new(w.build_edge_plan(s, geo.pair_slots()))));
+        }
         w
+    }
+
+    /// The [`EdgePlan`] of every step index for `pairs` slots (pure in the zones, the slot
+    /// positions and the grids' node layout).
+    fn build_edge_plan(&self, s: &Surfaces, pairs: usize) -> EdgePlan {
+        let nf = self.g0.len();
+        let spm = self.steps_per_mesh;
+        let zero = pairs * nf;
+        let dg = self.dg_step;
+        let grids = |z: &EdgeZone| {
+            if z.gear == 0 {
+                (&s.pinion, &s.wheel)
+            } else {
+                (&s.wheel, &s.pinion)
+            }
+        };
+        // two passes: count, then fill buffers of the exact size (no growth, no shrinking copy)
+        let (mut n_points, mut n_events) = (0, 0);
+        let (mut steps, mut points, mut events) = (Vec::new(), Vec::new(), Vec::new());
+        for pass in 0..2 {
+            if pass == 1 {
+                steps = Vec::with_capacity(spm);
+                points = Vec::with_capacity(n_points);
+                events = Vec::with_capacity(n_events);
+            }
+            let mut scratch = Vec::new();
+            for s_old in 0..spm {
+                let wrap = s_old + 1 == spm;
+                let first = points.len() as u32;
+                for p in 0..pairs {
+                    for k in 0..nf {
+                        let old = p * nf + k;
+                        let new = if !wrap {
+                            old
+                        } else if p + 1 < pairs {
+                            old + nf
+                        } else {
+                            zero
+                        };
+                        let g = self.position(s_old, p, k);
+                        let g = [g, g + dg];
+                        let (lo, hi) = (g[0].min(g[1]), g[0].max(g[1]));
+                        for (zi, z) in self.edges.iter().enumerate() {
+                            let (zlo, zhi) = z.range();
+                            if hi < zlo || lo > zhi {
+                                continue;
+                            }
+                            let (own, mate) = grids(z);
+                            let out = if pass == 0 {
+                                scratch.clear();
+                                &mut scratch
+                            } else {
+                                &mut events
+                            };
+                            let start = out.len();
+                            z.plan(own, mate, k, g, out);
+                            let end = out.len();
+                            if end == start {
+                                continue;
+                            }
+                            if pass == 0 {
+                                n_points += 1;
+                                n_events += end - start;
+                                continue;
+                            }
+                            points.push(EdgePoint {
+                                old: old as u32,
+                                new: new as u32,
+                                zone: zi as u32,
+                                slice: k as u32,
+                                start: start as u32,
+                                end: end as u32,
+                            });
+                        }
+                    }
+                }
+                steps.push((first, points.len() as u32));
+            }
+        }
+        let arcs = self
+            .edges
+            .iter()
+            .map(|z| {
+                let (_, ds, na) = z.arc_of(grids(z).0);
+                (ds, na)
+            })
+            .collect();
+        EdgePlan {
+            pairs,
+            steps,
+            points,
+            events,
+            arcs,
+        }
     }
 
     /// Crossings of the step starting at step index `s_old` (see [`Crossing`]).
@@ -491,12 +756,15 @@ impl WearModel {
 
     /// Rebuild the node constants after a surface update, keeping the latest-passage fields.
     pub fn rebuild(&mut self, p: &Params, geo: &PairGeometry, s: &Surfaces) {
+        // the derived plans are rebuilt: free the old ones first (lower peak memory)
+        self.edge_plan = EdgePlanCache(None);
+        self.twin_plan = TwinPlanCache(None);
         self.adopt_constants(WearModel::new(p, geo, s));
     }
 
     /// [`WearModel::rebuild`] with the fresh model `WearModel::new(p, geo, s)` built beforehand
-    /// (off the step path, `crate::surface_update`): its constants, this model's latest-passage
-    /// fields and crossing count.
+    /// (off the step path, `crate::surface_update`): its constants and derived plans, this model's
+    /// latest-passage fields and crossing count.
     pub fn adopt_constants(&mut self, mut fresh: WearModel) {
         std::mem::swap(&mut fresh.pinion.stress, &mut self.pinion.stress);
         std::mem::swap(&mut fresh.pinion.sliding, &mut self.pinion.sliding);
@@ -553,8 +821,165 @@ impl WearModel {
             acceleration / self.pinion.teeth,
             acceleration / self.wheel.teeth,
         ];
+        if self.twin_plan.0.is_none() {
+            // after a restore (the plan is derived data, not state)
+            self.twin_plan = TwinPlanCache(Some(Arc::new(TwinPlan::of(&self.schedule))));
+        }
+        let st = NodeStep {
+            omega07,
+            w_boundary,
+            w_full_film,
+            k0,
+            threshold,
+        };
+        let plan = self.twin_plan.0.as_deref().expect("built above");
+        let [t0, t1, s0, s1] = plan.steps[s_old];
+        let mut gears = [
+            GearBook::new(&mut self.pinion, &mut surfaces.pinion, weights[0]),
+            GearBook::new(&mut self.wheel, &mut surfaces.wheel, weights[1]),
+        ];
+        let cos_bb = self.cos_bb;
+        // line load of the LTCA at the crossing: the point's load and effective length
+        // interpolated alike; None without load (a crossing is counted if the load is > 0)
+        let line_load = |old: u32, new: u32, frac: f64, crossings: &mut u64, n: u64| {
+            let (old, new) = (old as usize, new as usize);
+            let (l0, l1) = (loads_old[old], loads_new[new]);
+            let f = l0 + (l1 - l0) * frac;
+            if !(f > 0.0) {
+                return None;
+            }
+            *crossings += n;
+            let (b0, b1) = (lengths_old[old], lengths_new[new]);
+            let len = b0 + (b1 - b0) * frac;
+            if !(len > 0.0) {
+                return None;
+            }
+            Some(f * cos_bb / len)
+        };
         let mut reached = false;
         let mut crossings = 0u64;
+        for c in &plan.twins[t0 as usize..t1 as usize] {
+            let Some(w) = line_load(c.old, c.new, c.frac, &mut crossings, 2) else {
+                continue;
+            };
+            let sw = w.sqrt();
+            let mut film = f64::NAN;
+            for (g, &node) in gears.iter_mut().zip(&c.node) {
+                reached |= g.book(node as usize, w, sw, &mut film, &st);
+            }
+        }
+        for c in &plan.singles[s0 as usize..s1 as usize] {
+            let Some(w) = line_load(c.old, c.new, c.frac, &mut crossings, 1) else {
+                continue;
+            };
+            let mut film = f64::NAN;
+            reached |= gears[c.gear as usize].book(c.node as usize, w, w.sqrt(), &mut film, &st);
+        }
+        self.crossings += crossings;
+        if !self.edges.is_empty() {
+            // the tip edge contacts of the step, booked where they are, from the edge plan
+            let nf = self.g0.len();
+            let pairs = (loads_old.len() - 1) / nf;
+            if !self
+                .edge_plan
+                .0
+                .as_ref()
+                .is_some_and(|pl| pl.pairs == pairs)
+            {
+                // after a restore (the plan is derived data, not state)
+                let plan = self.build_edge_plan(surfaces, pairs);
+                self.edge_plan = EdgePlanCache(Some(Arc::new(plan)));
+            }
+            let st = PlannedStep::new(
+                EdgeStep {
+                    omega07,
+                    k0,
+                    threshold,
+                    weights,
+                    cos_bb: self.cos_bb,
+                },
+                w_boundary,
+                w_full_film,
+            );
+            let rows = [loads_old, loads_new, lengths_old, lengths_new];
+            reached |= self.book_edges_planned(surfaces, s_old, rows, &st);
+        }
+        reached
+    }
+
+    /// The tip edge bookings of the step from step index `s_old` ([`EdgePlan`]); `rows` = loads
+    /// at both step ends, lengths at both step ends. True if the threshold was reached.
+    fn book_edges_planned(
+        &mut self,
+        surfaces: &mut Surfaces,
+        s_old: usize,
+        rows: [&[f64]; 4],
+        st: &PlannedStep,
+    ) -> bool {
+        let WearModel {
+            pinion,
+            wheel,
+            edges,
+            edge_plan,
+            crossings,
+            ..
+        } = self;
+        let Some(plan) = edge_plan.0.as_deref() else {
+            return false;
+        };
+        let [loads_old, loads_new, lengths_old, lengths_new] = rows;
+        let mut pn = LatestFields {
+            stress: &mut pinion.stress,
+            sliding: &mut pinion.sliding,
+            coefficient: &mut pinion.coefficient,
+        };
+        let mut wn = LatestFields {
+            stress: &mut wheel.stress,
+            sliding: &mut wheel.sliding,
+            coefficient: &mut wheel.coefficient,
+        };
+        let (a, b) = plan.steps[s_old];
+        let mut reached = false;
+        for pt in &plan.points[a as usize..b as usize] {
+            let (old, new) = (pt.old as usize, pt.new as usize);
+            let load = [loads_old[old], loads_new[new]];
+            if !(load[0] > 0.0 || load[1] > 0.0) {
+                continue;
+            }
+            let length = [lengths_old[old], lengths_new[new]];
+            let z = &mut edges[pt.zone as usize];
+            let ev = &plan.events[pt.start as usize..pt.end as usize];
+            let arc = plan.arcs[pt.zone as usize];
+            let k = pt.slice as usize;
+            let (r, c) = if z.gear == 0 {
+                let (own, mate) = (&mut surfaces.pinion, &mut surfaces.wheel);
+                z.book_planned(own, mate, &mut wn, ev, k, load, length, arc, st)
+            } else {
+                let (own, mate) = (&mut surfaces.wheel, &mut surfaces.pinion);
+                z.book_planned(own, mate, &mut pn, ev, k, load, length, arc, st)
+            };
+            reached |= r;
+            *crossings += c;
+        }
+        reached
+    }
+
+    /// The rig schedule's crossings of step `s_old` booked one by one in the schedule's order
+    /// (the evaluation the twin plan replaces): the reference of [`TwinPlan`] in the tests.
+    #[cfg(test)]
+    #[allow(clippy::too_many_arguments)]
+    fn book_schedule_direct(
+        &mut self,
+        surfaces: &mut Surfaces,
+        s_old: usize,
+        rows: [&[f64]; 4],
+        sp: &SpeedPowers,
+        k0: f64,
+        weights: [f64; 2],
+        threshold: f64,
+    ) -> bool {
+        let [loads_old, loads_new, lengths_old, lengths_new] = rows;
+        let mut reached = false;
         for c in &self.schedule[s_old] {
             let l0 = loads_old[c.old as usize];
             let l1 = loads_new[c.new as usize];
@@ -562,14 +987,13 @@ impl WearModel {
             if !(f > 0.0) {
                 continue;
             }
-            crossings += 1;
+            self.crossings += 1;
             let idx = c.node as usize;
             let (nodes, grid) = if c.gear == 0 {
                 (&mut self.pinion, &mut surfaces.pinion)
             } else {
                 (&mut self.wheel, &mut surfaces.wheel)
             };
-            // line load of the LTCA: the point's effective length, interpolated like its load
             let (b0, b1) = (lengths_old[c.old as usize], lengths_new[c.new as usize]);
             let len = b0 + (b1 - b0) * c.frac;
             if !(len > 0.0) {
@@ -577,70 +1001,66 @@ impl WearModel {
             }
             let w = f * self.cos_bb / len;
             let cw = nodes.c_w[idx];
-            let ps = if w > cw * w_boundary {
-                passage_with_coefficient(&nodes.constants(idx), w, k0)
-            } else if w <= cw * w_full_film {
-                passage_with_coefficient(&nodes.constants(idx), w, 0.0)
+            let nc = NodeConstants {
+                slide: nodes.slide[idx],
+                c_p: nodes.c_p[idx],
+                c_a: nodes.c_a[idx],
+                c_f: nodes.c_f[idx],
+            };
+            let ps = if w > cw * sp.w_boundary {
+                passage_with_coefficient(&nc, w, k0)
+            } else if w <= cw * sp.w_full_film {
+                passage_with_coefficient(&nc, w, 0.0)
             } else {
-                passage(&nodes.constants(idx), w, omega07, k0)
+                passage(&nc, w, sp.omega07, k0)
             };
             nodes.stress[idx] = ps.stress;
             nodes.sliding[idx] = ps.sliding;
             nodes.coefficient[idx] = ps.coefficient;
             let wv = grid.wear[idx] + ps.depth * weights[c.gear as usize];
             grid.wear[idx] = wv;
-            if wv - grid.wear_applied[idx] >= threshold {
-                reached = true;
-            }
-        }
-        self.crossings += crossings;
-        if !self.edges.is_empty() {
-            // the tip edge contacts of the step, booked where they are
-            let nf = self.g0.len();
-            let pairs = (loads_old.len() - 1) / nf;
-            let wrap = s_old + 1 == self.steps_per_mesh;
-            let zero = pairs * nf;
-            let dg = self.dg_step;
-            let this = &*self;
-            let motions = (0..pairs).flat_map(|p| {
-                (0..nf).map(move |k| {
-                    let old = p * nf + k;
-                    let new = if !wrap {
-                        old
-                    } else if p + 1 < pairs {
-                        old + nf
-                    } else {
-                        zero
-                    };
-                    let g = this.position(s_old, p, k);
-                    PointMotion {
-                        slice: k,
-                        g: [g, g + dg],
-                        load: [loads_old[old], loads_new[new]],
-                        length: [lengths_old[old], lengths_new[new]],
-                    }
-                })
-            });
-            // only the points that reach a zone and carry load at a step end
-            let ranges: Vec<(f64, f64)> = self.edges.iter().map(|z| z.range()).collect();
-            let motions: Vec<PointMotion> = motions
-                .filter(|m| {
-                    (m.load[0] > 0.0 || m.load[1] > 0.0)
-                        && ranges
-                            .iter()
-                            .any(|&(lo, hi)| m.g[0].max(m.g[1]) >= lo && m.g[0].min(m.g[1]) <= hi)
-                })
-                .collect();
-            let st = EdgeStep {
-                omega07,
-                k0,
-                threshold,
-                weights,
-                cos_bb: self.cos_bb,
-            };
-            reached |= self.book_edges(surfaces, motions.into_iter(), &st);
+            reached |= wv - grid.wear_applied[idx] >= threshold;
         }
         reached
+    }
+
+    /// The tip edge bookings of the step from `s_old` evaluated directly ([`EdgeZone::book`] of
+    /// each point's motion): the reference of [`EdgePlan`] in the tests.
+    #[cfg(test)]
+    fn book_edges_direct(
+        &mut self,
+        surfaces: &mut Surfaces,
+        s_old: usize,
+        rows: [&[f64]; 4],
+        st: &EdgeStep,
+    ) -> bool {
+        let [loads_old, loads_new, lengths_old, lengths_new] = rows;
+        let nf = self.g0.len();
+        let pairs = (loads_old.len() - 1) / nf;
+        let wrap = s_old + 1 == self.steps_per_mesh;
+        let zero = pairs * nf;
+        let dg = self.dg_step;
+        let mut motions = Vec::new();
+        for p in 0..pairs {
+            for k in 0..nf {
+                let old = p * nf + k;
+                let new = if !wrap {
+                    old
+                } else if p + 1 < pairs {
+                    old + nf
+                } else {
+                    zero
+                };
+                let g = self.position(s_old, p, k);
+                motions.push(PointMotion {
+                    slice: k,
+                    g: [g, g + dg],
+                    load: [loads_old[old], loads_new[new]],
+                    length: [lengths_old[old], lengths_new[new]],
+                });
+            }
+        }
+        self.book_edges(surfaces, motions.into_iter(), st)
     }
 
     /// Book the tip edge contacts of `motions` (`wear_edge`); true if the threshold was reached.
@@ -887,6 +1307,77 @@ impl WearModel {
             cos_bb: self.cos_bb,
         };
         reached | self.book_edges(surfaces, motions.into_iter(), &est)
+    }
+}
+
+/// Per-step constants of the rig schedule's passages ([`WearModel::accumulate_step`]).
+struct NodeStep {
+    omega07: f64,
+    /// Regime limits in w per unit c_w (see [`GearNodes::c_w`]).
+    w_boundary: f64,
+    w_full_film: f64,
+    k0: f64,
+    threshold: f64,
+}
+
+/// One gear's node constants, latest-passage fields and wear for the schedule's bookings.
+struct GearBook<'a> {
+    c_w: &'a [f64],
+    slide: &'a [f64],
+    c_p: &'a [f64],
+    c_a: &'a [f64],
+    c_f: &'a [f64],
+    stress: &'a mut [f64],
+    sliding: &'a mut [f64],
+    coefficient: &'a mut [f64],
+    wear: &'a mut [f64],
+    applied: &'a [f64],
+    /// Passage weight A/z.
+    weight: f64,
+}
+
+impl<'a> GearBook<'a> {
+    fn new(nodes: &'a mut GearNodes, grid: &'a mut FlankGrid, weight: f64) -> GearBook<'a> {
+        GearBook {
+            c_w: &nodes.c_w,
+            slide: &nodes.slide,
+            c_p: &nodes.c_p,
+            c_a: &nodes.c_a,
+            c_f: &nodes.c_f,
+            stress: &mut nodes.stress,
+            sliding: &mut nodes.sliding,
+            coefficient: &mut nodes.coefficient,
+            wear: &mut grid.wear,
+            applied: &grid.wear_applied,
+            weight,
+        }
+    }
+
+    /// One passage at node `idx` with line load w, √w = `sw` (Eqs. 8–15: [`passage`], or
+    /// [`passage_with_coefficient`] where the c_w limits decide the regime); `film` caches
+    /// w^−0.13 (NaN until computed). Returns true if the live wear reached the threshold.
+    #[inline(always)]
+    fn book(&mut self, idx: usize, w: f64, sw: f64, film: &mut f64, st: &NodeStep) -> bool {
+        let cw = self.c_w[idx];
+        let coefficient = if w > cw * st.w_boundary {
+            st.k0
+        } else if w <= cw * st.w_full_film {
+            0.0
+        } else {
+            if film.is_nan() {
+                *film = film_load_factor(w);
+            }
+            tri::priest_taylor(self.c_f[idx] * st.omega07 * *film, st.k0)
+        };
+        let stress = self.c_p[idx] * sw;
+        let sliding = tri::sliding_distance(self.c_a[idx] * sw, self.slide[idx]);
+        let depth = tri::archard_depth(coefficient, stress, sliding);
+        self.stress[idx] = stress;
+        self.sliding[idx] = sliding;
+        self.coefficient[idx] = coefficient;
+        let wv = self.wear[idx] + depth * self.weight;
+        self.wear[idx] = wv;
+        wv - self.applied[idx] >= st.threshold
     }
 }
 
@@ -1183,6 +1674,162 @@ const SWEEP_CHUNK: usize = 64;
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::PairGeometry;
+    use crate::params::Params;
+    use crate::surface::Surfaces;
+
+    /// The edge plan books what the direct evaluation of every point's motion books
+    /// ([`EdgeZone::book`]), bit for bit: wear on both flanks and arcs, latest-passage fields and
+    /// crossing counts, for every step index of the mesh period, with loads that vanish at one or
+    /// both step ends and speeds in the boundary, mixed and full-film regimes.
+    #[test]
+    fn edge_plan_books_what_the_direct_evaluation_books() {
+        let mut p = Params::preset("yuan2025").unwrap();
+        for (n, v) in [
+            ("n_profile", 30.0),
+            ("n_face", 8.0),
+            ("steps_per_mesh", 32.0),
+        ] {
+            p.set(n, v).unwrap();
+        }
+        let geo = PairGeometry::new(&p).unwrap();
+        let mut surfaces = Surfaces::new(&p, &geo).unwrap();
+        // some applied wear: the zone constants differ from node to node
+        for (i, w) in surfaces.pinion.wear_applied.iter_mut().enumerate() {
+            *w = 1e-7 * ((i * 7919) % 13) as f64;
+        }
+        let model = WearModel::new(&p, &geo, &surfaces);
+        assert!(!model.edges.is_empty(), "the preset has tip edge contacts");
+        let nf = model.g0.len();
+        let pairs = geo.pair_slots();
+        let m = pairs * nf + 1;
+        let mut x = 0.4142f64;
+        let mut rand = move || {
+            x = (x * 997.0 + 0.1234).fract();
+            x
+        };
+        let (mut a, mut b) = (model.clone(), model.clone());
+        let (mut sa, mut sb) = (surfaces.clone(), surfaces.clone());
+        let mut booked = 0;
+        for (round, omega) in [1.0, 30.0, 104.7, 3e3, 1e5, 1e7].into_iter().enumerate() {
+            for s_old in 0..model.steps_per_mesh {
+                let mut row = |zero: f64| -> Vec<f64> {
+                    let mut v: Vec<f64> = (0..m).map(|_| 2e3 * rand()).collect();
+                    v.iter_mut().for_each(|x| {
+                        if rand() < zero {
+                            *x = 0.0
+                        }
+                    });
+                    v[m - 1] = 0.0;
+                    v
+                };
+                let (lo, ln) = (row(0.3), row(0.3));
+                let (eo, en) = (row(0.1), row(0.1));
+                let eo: Vec<f64> = eo.iter().map(|v| v * 1e-6).collect();
+                let en: Vec<f64> = en.iter().map(|v| v * 1e-6).collect();
+                let step = EdgeStep {
+                    omega07: f64::powf(omega, 0.7),
+                    k0: p.wear.boundary_coefficient,
+                    threshold: 1e-9,
+                    weights: [1e3 / model.pinion.teeth, 1e3 / model.wheel.teeth],
+                    cos_bb: model.cos_bb,
+                };
+                let sp = SpeedPowers::new(omega);
+                let planned = PlannedStep::new(step, sp.w_boundary, sp.w_full_film);
+                let rows = [&lo[..], &ln[..], &eo[..], &en[..]];
+                let ra = a.book_edges_planned(&mut sa, s_old, rows, &planned);
+                let rb = b.book_edges_direct(&mut sb, s_old, rows, &step);
+                assert_eq!(ra, rb, "round {round}, step {s_old}");
+            }
+            assert_eq!(a.crossings, b.crossings);
+            // JSON keeps every bit of every number (and the sign of zeros)
+            let same = serde_json::to_string(&(&a, &sa)).unwrap()
+                == serde_json::to_string(&(&b, &sb)).unwrap();
+            assert!(
+                same,
+                "round {round}: the planned and direct bookings differ"
+            );
+            booked = a.crossings;
+        }
+        assert!(booked > 1000, "{booked} edge bookings");
+        let plan = a.edge_plan.0.as_deref().unwrap();
+        assert_eq!(plan.pairs, pairs);
+        assert!(
+            plan.events
+                .iter()
+                .any(|e| e.idx == crate::wear_edge::ARC_EVENT)
+        );
+    }
+
+    /// A whole rig step from the plans ([`WearModel::accumulate_step`]: twin plan and edge plan)
+    /// books what the schedule booked crossing by crossing plus the direct edge evaluation, bit
+    /// for bit, in every regime of the film (speeds from 1 to 1e7 rad/s).
+    #[test]
+    fn rig_step_from_the_plans_books_what_the_schedule_books() {
+        let mut p = Params::preset("yuan2025").unwrap();
+        for (n, v) in [
+            ("n_profile", 30.0),
+            ("n_face", 8.0),
+            ("steps_per_mesh", 32.0),
+        ] {
+            p.set(n, v).unwrap();
+        }
+        let geo = PairGeometry::new(&p).unwrap();
+        let surfaces = Surfaces::new(&p, &geo).unwrap();
+        let model = WearModel::new(&p, &geo, &surfaces);
+        let plan = model.twin_plan.0.as_deref().unwrap();
+        assert!(
+            !plan.twins.is_empty(),
+            "the preset's pinion and wheel nodes pair up"
+        );
+        let nf = model.g0.len();
+        let m = geo.pair_slots() * nf + 1;
+        let mut x = 0.1732f64;
+        let mut rand = move || {
+            x = (x * 997.0 + 0.4321).fract();
+            x
+        };
+        let (mut a, mut b) = (model.clone(), model.clone());
+        let (mut sa, mut sb) = (surfaces.clone(), surfaces.clone());
+        let (k0, acc, threshold) = (p.wear.boundary_coefficient, 1e3, 1e-9);
+        let weights = [acc / model.pinion.teeth, acc / model.wheel.teeth];
+        for omega in [1.0, 30.0, 104.7, 3e3, 1e5, 1e7] {
+            for s_old in 0..model.steps_per_mesh {
+                let mut row = |scale: f64, zero: f64| -> Vec<f64> {
+                    let mut v: Vec<f64> = (0..m)
+                        .map(|_| if rand() < zero { 0.0 } else { scale * rand() })
+                        .collect();
+                    v[m - 1] = 0.0;
+                    v
+                };
+                let (lo, ln) = (row(2e3, 0.3), row(2e3, 0.3));
+                let (eo, en) = (row(2e-3, 0.1), row(2e-3, 0.1));
+                let ra = a.accumulate_step(
+                    &mut sa, s_old, &lo, &ln, &eo, &en, omega, k0, acc, threshold,
+                );
+                let sp = SpeedPowers::new(omega);
+                let rows = [&lo[..], &ln[..], &eo[..], &en[..]];
+                let mut rb =
+                    b.book_schedule_direct(&mut sb, s_old, rows, &sp, k0, weights, threshold);
+                let est = EdgeStep {
+                    omega07: sp.omega07,
+                    k0,
+                    threshold,
+                    weights,
+                    cos_bb: b.cos_bb,
+                };
+                rb |= b.book_edges_direct(&mut sb, s_old, rows, &est);
+                assert_eq!(ra, rb, "omega {omega}, step {s_old}");
+            }
+            let same = serde_json::to_string(&(&a, &sa)).unwrap()
+                == serde_json::to_string(&(&b, &sb)).unwrap();
+            assert!(
+                same,
+                "omega {omega}: the plans and the schedule book differently"
+            );
+        }
+        assert!(a.crossings > 10_000, "{} crossings", a.crossings);
+    }
 
     /// The nodes the two passes of the sweep visit for one point.
     fn sweep_nodes<const FORWARD: bool>(u_old: f64, u_new: f64, n: usize) -> Vec<i64> {
