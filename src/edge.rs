@@ -25,6 +25,7 @@
 //! of action runs from T₁ to T₂ along t = (sin α_wt, −cos α_wt).
 
 use serde::{Deserialize, Serialize};
+use std::sync::{Arc, Mutex};
 
 type V = [f64; 2];
 
@@ -229,6 +230,54 @@ pub fn arc_turn(edge_radius: f64, wear: f64, arc_end: f64, psi_end: f64, cos_bb:
     }
 }
 
+/// Inputs of [`EdgeGeometry::zone_kinematics`], bit for bit.
+#[derive(PartialEq)]
+struct ZoneKey([u64; 16]);
+
+impl ZoneKey {
+    fn new(e: &EdgeGeometry, edge: usize, lo: f64, hi: f64, n: usize) -> ZoneKey {
+        let v = [
+            e.centre_distance,
+            e.working_pressure_angle,
+            e.base_radius[0],
+            e.base_radius[1],
+            e.tip_radius[0],
+            e.tip_radius[1],
+            e.edge_radius[0],
+            e.edge_radius[1],
+            e.arc_roll[0],
+            e.arc_roll[1],
+            e.loa,
+            lo,
+            hi,
+        ];
+        let mut k = [0u64; 16];
+        for (a, b) in k.iter_mut().zip(v) {
+            *a = b.to_bits();
+        }
+        (k[13], k[14]) = (edge as u64, n as u64);
+        ZoneKey(k)
+    }
+}
+
+/// Memo of the zone kinematics: a pure function of its key, shared by the instances of a process
+/// (a few entries: each simulation has two zones).
+static ZONE_MEMO: Mutex<Vec<(ZoneKey, Arc<[Option<EdgeKinematics>]>)>> = Mutex::new(Vec::new());
+const ZONE_MEMO_ENTRIES: usize = 16;
+
+fn zone_memo_get(key: &ZoneKey) -> Option<Arc<[Option<EdgeKinematics>]>> {
+    let memo = ZONE_MEMO.lock().unwrap_or_else(|e| e.into_inner());
+    memo.iter().find(|(k, _)| k == key).map(|(_, v)| v.clone())
+}
+
+fn zone_memo_put(key: ZoneKey, kin: Arc<[Option<EdgeKinematics>]>) {
+    let mut memo = ZONE_MEMO.lock().unwrap_or_else(|e| e.into_inner());
+    if memo.len() >= ZONE_MEMO_ENTRIES {
+        memo.remove(0);
+    }
+    memo.push((key, kin));
+}
+
 /// Transverse data of the pair for the edge contacts.
 #[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
 pub struct EdgeGeometry {
@@ -307,6 +356,33 @@ impl EdgeGeometry {
             .atan2(n0[0] * radial[0] + n0[1] * radial[1])
             .abs();
         (psi, re * psi)
+    }
+
+    /// [`EdgeGeometry::edge_kinematics`] at the n + 1 points g_j = lo + j·(hi − lo)/n of a tip-edge
+    /// zone, each held 1 nm inside [lo, hi] (the contact at the junction itself is on the
+    /// involutes). Geometry only, so the values are memoized per (geometry, edge, lo, hi, n): the
+    /// wear model's zones are rebuilt at every surface update and restore with the same samples.
+    pub fn zone_kinematics(
+        &self,
+        edge: usize,
+        lo: f64,
+        hi: f64,
+        n: usize,
+    ) -> Arc<[Option<EdgeKinematics>]> {
+        let key = ZoneKey::new(self, edge, lo, hi, n);
+        if let Some(hit) = zone_memo_get(&key) {
+            return hit;
+        }
+        let dg = (hi - lo) / n as f64;
+        let kin: Arc<[Option<EdgeKinematics>]> = (0..=n)
+            .map(|j| {
+                let g = lo + j as f64 * dg;
+                let g = g.clamp(lo + 1e-9, hi - 1e-9);
+                self.edge_kinematics(edge, g)
+            })
+            .collect();
+        zone_memo_put(key, kin.clone());
+        kin
     }
 
     /// Kinematics of the edge contact of gear `edge` at g (central differences of the contact

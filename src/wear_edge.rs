@@ -145,13 +145,8 @@ impl EdgeZone {
         }
         let n = ZONE_POINTS;
         let dg = (hi - lo) / n as f64;
-        // the contact at the junction itself is on the involutes: sample just inside the zone
-        let at = |j: usize| {
-            let g = lo + j as f64 * dg;
-            let g = g.clamp(lo + 1e-9, hi - 1e-9);
-            e.edge_kinematics(gear, g)
-        };
-        let kin: Vec<_> = (0..=n).map(at).collect();
+        // the contact at the junction itself is on the involutes: sampled just inside the zone
+        let kin = e.zone_kinematics(gear, lo, hi, n);
         if kin.iter().all(|k| k.is_none()) {
             return None;
         }
@@ -159,8 +154,8 @@ impl EdgeZone {
         let first = kin.iter().position(|k| k.is_some())?;
         let mut last = kin[first]?;
         let kin: Vec<_> = kin
-            .into_iter()
-            .map(|k| {
+            .iter()
+            .map(|&k| {
                 if let Some(k) = k {
                     last = k;
                 }
