@@ -124,7 +124,8 @@ pub struct Simulation {
     params: Params,
     geo: PairGeometry,
     surfaces: Surfaces,
-    tables: MeshTables,
+    /// Shared with clones (a view of the simulation, a state copy) until replaced.
+    tables: Arc<MeshTables>,
     structure: Structure,
     newmark: Newmark,
     state: State,
@@ -221,7 +222,7 @@ impl Simulation {
         coast: Option<(MeshTables, f64, Arc<LtcaModel>)>,
     ) {
         if let Some((t, torque, model)) = drive {
-            self.tables = t;
+            self.tables = Arc::new(t);
             self.tables_torque = Some(torque);
             self.ltca_model = Some(model);
         }
@@ -256,7 +257,7 @@ impl Simulation {
     pub fn drop_rebuildable_tables(&mut self) {
         let (drive, coast) = self.tables_torques();
         if drive.is_some() {
-            self.tables = MeshTables::default();
+            self.tables = Arc::default();
         }
         if let Some(c) = self.coast.as_mut().filter(|_| coast.is_some()) {
             c.tables = MeshTables::default();
@@ -308,7 +309,7 @@ impl Simulation {
             params,
             geo,
             surfaces,
-            tables,
+            tables: Arc::new(tables),
             structure,
             newmark,
             state: State::default(),
@@ -766,7 +767,7 @@ impl Simulation {
         };
         // all built: commit
         self.surfaces = surfaces;
-        self.tables = tables;
+        self.tables = Arc::new(tables);
         self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
         if let (Some(c), Some((cs, ct))) = (self.coast.as_mut(), coast) {
             c.surfaces = cs;
@@ -1357,7 +1358,8 @@ impl Simulation {
             &mut self.ltca_model,
             self.params.threads == 1,
         )
-        .map_err(|e| SimError(format!("surface update: {e}")))?;
+        .map_err(|e| SimError(format!("surface update: {e}")))?
+        .into();
         self.tables_torque = Some(tp);
         self.finish_surface_update();
         Ok(())
@@ -1459,7 +1461,7 @@ impl Simulation {
                 self.params.threads == 1,
             )
             .map_err(SimError)?;
-        self.tables = prepared.tables;
+        self.tables = Arc::new(prepared.tables);
         self.tables_torque = Some(torque);
         match (prepared.wear, prepared.friction) {
             // built off the step path from the same parameters and surfaces

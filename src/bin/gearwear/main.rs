@@ -54,6 +54,7 @@ enum Command {
 }
 
 fn main() {
+    fixed_mmap_threshold();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info {
@@ -75,5 +76,16 @@ fn main() {
     if let Err(e) = result {
         eprintln!("error: {e}");
         std::process::exit(2);
+    }
+}
+
+/// glibc raises its mmap threshold to the size of each large block freed, after which replaced
+/// LTCA tables (≈ 1.5 MB) come from the fragmenting heap: keep the threshold at its 128 kB
+/// default so that they are mapped and returned whole (peak RSS of long wear runs).
+fn fixed_mmap_threshold() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only sets an allocator parameter; called before any other thread exists.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 128 * 1024);
     }
 }
