@@ -858,13 +858,13 @@ impl<'a> Ltca<'a> {
             // SAFETY: the CPU supports AVX (checked above)
             return unsafe { self.newton_avx(pos, force, active, f, f_floor, iterations) };
         }
-        self.newton_impl(pos, force, active, f, f_floor, iterations)
+        self.newton_impl::<false>(pos, force, active, f, f_floor, iterations)
     }
 
-    /// [`Ltca::newton`] compiled for AVX (the four partial sums of the Cholesky kernel's dot
-    /// products in one register). The same operations in the same order (AVX adds no fused
-    /// multiply-add, floating-point sums are not reassociated): the same values bit for bit as
-    /// the baseline x86-64 code, `tests` in `kernel_tests`.
+    /// [`Ltca::newton`] compiled for AVX, its Cholesky kernel's dot products in 256-bit registers
+    /// ([`dot_avx`], [`dot2_avx`]: the four partial sums in one register). The same operations in
+    /// the same order (AVX adds no fused multiply-add, floating-point sums are not reassociated):
+    /// the same values bit for bit as the baseline x86-64 code, `tests` in `kernel_tests`.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
     unsafe fn newton_avx(
@@ -876,11 +876,13 @@ impl<'a> Ltca<'a> {
         f_floor: f64,
         iterations: &mut usize,
     ) -> Result<f64, LtcaError> {
-        self.newton_impl(pos, force, active, f, f_floor, iterations)
+        self.newton_impl::<true>(pos, force, active, f, f_floor, iterations)
     }
 
+    /// The Newton loop; `AVX`: the Cholesky kernel uses the AVX dot products (only where the
+    /// caller is compiled for AVX, i.e. from [`Ltca::newton_avx`]).
     #[inline(always)]
-    fn newton_impl(
+    fn newton_impl<const AVX: bool>(
         &self,
         pos: &Position,
         force: f64,
@@ -949,7 +951,7 @@ impl<'a> Ltca<'a> {
                     rhs[a_] = [c, lf + u + pos.clearance[gi] - c * xi];
                     sum_f += c * f[gi];
                 }
-                if !cholesky_small(jac, na) {
+                if !cholesky_small::<AVX>(jac, na) {
                     return Err(LtcaError(format!(
                         "contact Jacobian not positive definite at phase {}",
                         pos.phase
@@ -1094,14 +1096,33 @@ fn dot2(x1: &[f64], x2: &[f64], y: &[f64]) -> (f64, f64) {
 /// In-place Cholesky factorization A = L·Lᵀ of a small dense symmetric positive definite matrix
 /// (row-major n×n; the lower triangle is read and overwritten by L, row-oriented left-looking
 /// variant with contiguous dot products, two rows per pass). Returns false if a pivot is not
-/// positive.
+/// positive. `AVX`: the dot products of [`dot_avx`]/[`dot2_avx`] (bit for bit those of
+/// [`dot`]/[`dot2`]); only for callers compiled with AVX enabled.
 #[inline(always)]
-fn cholesky_small(a: &mut [f64], n: usize) -> bool {
+fn cholesky_small<const AVX: bool>(a: &mut [f64], n: usize) -> bool {
+    #[inline(always)]
+    fn d1<const AVX: bool>(x: &[f64], y: &[f64]) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        if AVX {
+            // SAFETY: AVX = true only in code compiled for (and run on) a CPU with AVX
+            return unsafe { dot_avx(x, y) };
+        }
+        dot(x, y)
+    }
+    #[inline(always)]
+    fn d2<const AVX: bool>(x1: &[f64], x2: &[f64], y: &[f64]) -> (f64, f64) {
+        #[cfg(target_arch = "x86_64")]
+        if AVX {
+            // SAFETY: as in d1
+            return unsafe { dot2_avx(x1, x2, y) };
+        }
+        dot2(x1, x2, y)
+    }
     let a = &mut a[..n * n];
     for j in 0..n {
         let (_, rest) = a.split_at_mut(j * n);
         let (row_j, below) = rest.split_at_mut(n);
-        let d = row_j[j] - dot(&row_j[..j], &row_j[..j]);
+        let d = row_j[j] - d1::<AVX>(&row_j[..j], &row_j[..j]);
         if !(d > 0.0) {
             return false;
         }
@@ -1111,15 +1132,92 @@ fn cholesky_small(a: &mut [f64], n: usize) -> bool {
         let mut pairs = below.chunks_exact_mut(2 * n);
         for two in &mut pairs {
             let (r1, r2) = two.split_at_mut(n);
-            let (s1, s2) = dot2(&r1[..j], &r2[..j], lj);
+            let (s1, s2) = d2::<AVX>(&r1[..j], &r2[..j], lj);
             r1[j] = (r1[j] - s1) / d;
             r2[j] = (r2[j] - s2) / d;
         }
         for row_i in pairs.into_remainder().chunks_exact_mut(n) {
-            row_i[j] = (row_i[j] - dot(&row_i[..j], lj)) / d;
+            row_i[j] = (row_i[j] - d1::<AVX>(&row_i[..j], lj)) / d;
         }
     }
     true
+}
+
+/// [`dot`] with its four partial sums in one 256-bit register: lane l sums the products
+/// x_k·y_k, k ≡ l (mod 4), in the same order, then (s₀ + s₁) + (s₂ + s₃) + tail as [`dot`]
+/// does (bit for bit its value: no fused multiply-add, no reassociation).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn dot_avx(x: &[f64], y: &[f64]) -> f64 {
+    use std::arch::x86_64::*;
+    let n = x.len().min(y.len());
+    let m = n & !3;
+    let (px, py) = (x.as_ptr(), y.as_ptr());
+    let mut acc = _mm256_setzero_pd();
+    let mut k = 0;
+    while k < m {
+        // SAFETY: k + 4 <= m <= n, within both slices
+        let (a, b) = unsafe { (_mm256_loadu_pd(px.add(k)), _mm256_loadu_pd(py.add(k))) };
+        acc = _mm256_add_pd(acc, _mm256_mul_pd(a, b));
+        k += 4;
+    }
+    // [s0 + s1, s0 + s1, s2 + s3, s2 + s3], then the two halves added
+    let h = _mm256_add_pd(acc, _mm256_permute_pd(acc, 0b0101));
+    let s = _mm_add_sd(_mm256_castpd256_pd128(h), _mm256_extractf128_pd(h, 1));
+    let mut tail = 0.0;
+    for (a, b) in x[m..n].iter().zip(&y[m..n]) {
+        tail += a * b;
+    }
+    _mm_cvtsd_f64(s) + tail
+}
+
+/// [`dot2`] with 256-bit registers as [`dot_avx`] (each result bit for bit [`dot`]'s).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn dot2_avx(x1: &[f64], x2: &[f64], y: &[f64]) -> (f64, f64) {
+    use std::arch::x86_64::*;
+    let n = x1.len().min(x2.len()).min(y.len());
+    let m = n & !3;
+    let (p1, p2, py) = (x1.as_ptr(), x2.as_ptr(), y.as_ptr());
+    let mut acc1 = _mm256_setzero_pd();
+    let mut acc2 = _mm256_setzero_pd();
+    let mut k = 0;
+    while k < m {
+        // SAFETY: k + 4 <= m <= n, within all three slices
+        let (a, b, c) = unsafe {
+            (
+                _mm256_loadu_pd(p1.add(k)),
+                _mm256_loadu_pd(p2.add(k)),
+                _mm256_loadu_pd(py.add(k)),
+            )
+        };
+        acc1 = _mm256_add_pd(acc1, _mm256_mul_pd(a, c));
+        acc2 = _mm256_add_pd(acc2, _mm256_mul_pd(b, c));
+        k += 4;
+    }
+    // [a0 + a1, b0 + b1, a2 + a3, b2 + b3], then the two halves added
+    let h = _mm256_add_pd(
+        _mm256_unpacklo_pd(acc1, acc2),
+        _mm256_unpackhi_pd(acc1, acc2),
+    );
+    let s = _mm_add_pd(_mm256_castpd256_pd128(h), _mm256_extractf128_pd(h, 1));
+    let (mut t1, mut t2) = (0.0, 0.0);
+    for ((a, b), c) in x1[m..n].iter().zip(&x2[m..n]).zip(&y[m..n]) {
+        t1 += a * c;
+        t2 += b * c;
+    }
+    (
+        _mm_cvtsd_f64(s) + t1,
+        _mm_cvtsd_f64(_mm_unpackhi_pd(s, s)) + t2,
+    )
 }
 
 /// Solve L·Lᵀ·x = b for two right-hand sides in place (L from [`cholesky_small`]).
@@ -1180,7 +1278,7 @@ mod kernel_tests {
             let f_floor = 1e-9 * force / pos.len() as f64;
             let (mut fa, mut fb) = (start.clone(), start);
             let (mut ia, mut ib) = (0, 0);
-            let xa = ltca.newton_impl(&pos, force, &active, &mut fa, f_floor, &mut ia);
+            let xa = ltca.newton_impl::<false>(&pos, force, &active, &mut fa, f_floor, &mut ia);
             let xb = unsafe { ltca.newton_avx(&pos, force, &active, &mut fb, f_floor, &mut ib) };
             let (xa, xb) = (xa.unwrap(), xb.unwrap());
             assert_eq!(xa.to_bits(), xb.to_bits(), "position {i}: approach");
@@ -1216,7 +1314,7 @@ mod kernel_tests {
             }
             let b: Vec<[f64; 2]> = (0..n).map(|_| [rnd(), rnd()]).collect();
             let mut l = a.clone();
-            assert!(cholesky_small(&mut l, n));
+            assert!(cholesky_small::<false>(&mut l, n));
             let mut x = b.clone();
             cholesky_solve2(&l, n, &mut x);
             for c in 0..2 {
@@ -1227,6 +1325,6 @@ mod kernel_tests {
             }
         }
         let mut ind = vec![1.0, 2.0, 2.0, 1.0];
-        assert!(!cholesky_small(&mut ind, 2));
+        assert!(!cholesky_small::<false>(&mut ind, 2));
     }
 }
