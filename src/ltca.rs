@@ -1327,4 +1327,51 @@ mod kernel_tests {
         let mut ind = vec![1.0, 2.0, 2.0, 1.0];
         assert!(!cholesky_small::<false>(&mut ind, 2));
     }
+
+    /// The AVX dot products and the Cholesky factor built from them are bit for bit the
+    /// baseline's, for every length (the 4-wide chunks and the tails).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx_dot_products_and_cholesky_are_bit_identical() {
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return;
+        }
+        #[target_feature(enable = "avx")]
+        unsafe fn chol_avx(a: &mut [f64], n: usize) -> bool {
+            cholesky_small::<true>(a, n)
+        }
+        let mut seed = 987654321u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for n in 0..40 {
+            let x: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let x2: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let y: Vec<f64> = (0..n).map(|_| rnd() * 1e-3).collect();
+            let a = unsafe { dot_avx(&x, &y) };
+            assert_eq!(a.to_bits(), dot(&x, &y).to_bits(), "dot, n {n}");
+            let (b1, b2) = unsafe { dot2_avx(&x, &x2, &y) };
+            let (c1, c2) = dot2(&x, &x2, &y);
+            assert_eq!((b1.to_bits(), b2.to_bits()), (c1.to_bits(), c2.to_bits()), "dot2, n {n}");
+        }
+        for n in 1..24 {
+            let g: Vec<f64> = (0..n * n).map(|_| rnd()).collect();
+            let mut a = vec![0.0; n * n];
+            for i in 0..n {
+                for j in 0..n {
+                    a[i * n + j] = (0..n).map(|k| g[i * n + k] * g[j * n + k]).sum::<f64>()
+                        + if i == j { 0.1 } else { 0.0 };
+                }
+            }
+            let (mut la, mut lb) = (a.clone(), a);
+            assert!(cholesky_small::<false>(&mut la, n));
+            assert!(unsafe { chol_avx(&mut lb, n) });
+            for (p, q) in la.iter().zip(&lb) {
+                assert_eq!(p.to_bits(), q.to_bits(), "cholesky, n {n}");
+            }
+        }
+    }
 }
