@@ -23,6 +23,7 @@ use crate::edge::{EdgeTable, arc_turn, blended_radius};
 use crate::geometry::PairGeometry;
 use crate::params::Params;
 use crate::surface::{Gear, Surfaces, slice_positions};
+use std::cell::Cell;
 use std::fmt;
 use std::sync::{Arc, OnceLock};
 
@@ -855,10 +856,21 @@ impl<'a> Ltca<'a> {
     ) -> Result<f64, LtcaError> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the CPU supports AVX (checked above)
-            return unsafe { self.newton_avx(pos, force, active, f, f_floor, iterations) };
+            return NEWTON_SCRATCH.with(|cell| {
+                let mut s = cell.take();
+                // SAFETY: the CPU supports AVX (checked above)
+                let r =
+                    unsafe { self.newton_avx(pos, force, active, f, f_floor, iterations, &mut s) };
+                cell.set(s);
+                r
+            });
         }
-        self.newton_impl::<false>(pos, force, active, f, f_floor, iterations)
+        NEWTON_SCRATCH.with(|cell| {
+            let mut s = cell.take();
+            let r = self.newton_impl::<false>(pos, force, active, f, f_floor, iterations, &mut s);
+            cell.set(s);
+            r
+        })
     }
 
     /// [`Ltca::newton`] compiled for AVX, its Cholesky kernel's dot products in 256-bit registers
@@ -875,8 +887,9 @@ impl<'a> Ltca<'a> {
         f: &mut [f64],
         f_floor: f64,
         iterations: &mut usize,
+        scratch: &mut NewtonScratch,
     ) -> Result<f64, LtcaError> {
-        self.newton_impl::<true>(pos, force, active, f, f_floor, iterations)
+        self.newton_impl::<true>(pos, force, active, f, f_floor, iterations, scratch)
     }
 
     /// The Newton loop; `AVX`: the Cholesky kernel uses the AVX dot products (only where the
@@ -890,15 +903,25 @@ impl<'a> Ltca<'a> {
         f: &mut [f64],
         f_floor: f64,
         iterations: &mut usize,
+        scratch: &mut NewtonScratch,
     ) -> Result<f64, LtcaError> {
         let mut xi = 0.0;
-        let n = f.len();
         // the active points of every block and their dense flexibility sub-block, gathered once
         // (the active set is fixed during the Newton loop): (block start, first index into
         // `idx`, count, offset into `sub`)
-        let mut idx: Vec<usize> = Vec::with_capacity(n);
-        let mut groups: Vec<(usize, usize, usize, usize)> = Vec::with_capacity(pos.blocks.len());
-        let mut sub: Vec<f64> = Vec::new();
+        let NewtonScratch {
+            idx,
+            groups,
+            sub,
+            x1: x1_act,
+            xr: xr_act,
+            jac,
+            rhs,
+            fa,
+        } = scratch;
+        idx.clear();
+        groups.clear();
+        sub.clear();
         let mut na_max = 0;
         for (start, m, blk) in &pos.blocks {
             let first = idx.len();
@@ -915,19 +938,21 @@ impl<'a> Ltca<'a> {
             groups.push((*start, first, na, off));
             na_max = na_max.max(na);
         }
-        let mut x1_all = vec![0.0; n];
-        let mut xr_all = vec![0.0; n];
-        let mut jac = vec![0.0; na_max * na_max];
-        let mut rhs = vec![[0.0f64; 2]; na_max];
-        let mut fa = vec![0.0; na_max];
+        // J⁻¹c and J⁻¹r of the active points, in the order of `idx` (the points' loads are
+        // updated through `idx`: no pass over the inactive points per iteration)
+        // (grown, never cleared: every entry is written before it is read in each iteration)
+        grow(x1_act, idx.len(), 0.0);
+        grow(xr_act, idx.len(), 0.0);
+        grow(jac, na_max * na_max, 0.0);
+        grow(rhs, na_max, [0.0; 2]);
+        grow(fa, na_max, 0.0);
         let mut dmax_prev = f64::INFINITY;
         for it in 0..100 {
             *iterations += 1;
-            // x1_all, xr_all: every active entry is written below, only active ones are read
             let mut s1 = 0.0;
             let mut sr = 0.0;
             let mut sum_f = 0.0;
-            for &(start, first, na, off) in &groups {
+            for &(start, first, na, off) in groups.iter() {
                 let ids = &idx[first..first + na];
                 let sb = &sub[off..off + na * na];
                 let jac = &mut jac[..na * na];
@@ -960,8 +985,8 @@ impl<'a> Ltca<'a> {
                 cholesky_solve2(jac, na, rhs);
                 for (a_, &ii) in ids.iter().enumerate() {
                     let c = pos.lever[start + ii];
-                    x1_all[start + ii] = rhs[a_][0];
-                    xr_all[start + ii] = rhs[a_][1];
+                    x1_act[first + a_] = rhs[a_][0];
+                    xr_act[first + a_] = rhs[a_][1];
                     s1 += c * rhs[a_][0];
                     sr += c * rhs[a_][1];
                 }
@@ -972,10 +997,12 @@ impl<'a> Ltca<'a> {
             // load range); the damped step still keeps Σ F = P since both parts scale together
             let damping = if it < 25 { 1.0 } else { 0.5 };
             let mut dmax: f64 = 0.0;
-            for i in 0..f.len() {
-                if active[i] {
-                    let df = damping * (dxi * x1_all[i] - xr_all[i]);
-                    f[i] += df;
+            for &(start, first, na, _) in groups.iter() {
+                let ids = &idx[first..first + na];
+                let (x1, xr) = (&x1_act[first..first + na], &xr_act[first..first + na]);
+                for ((&ii, &a1), &ar) in ids.iter().zip(x1).zip(xr) {
+                    let df = damping * (dxi * a1 - ar);
+                    f[start + ii] += df;
                     dmax = dmax.max(df.abs());
                 }
             }
@@ -1045,6 +1072,33 @@ impl<'a> Ltca<'a> {
             iterations,
         }
     }
+}
+
+/// Work buffers of the Newton loop, one set per thread reused by every call (nothing carries
+/// over: a call overwrites every entry it reads). Saves the loop's allocations per call.
+#[derive(Default)]
+struct NewtonScratch {
+    idx: Vec<usize>,
+    groups: Vec<(usize, usize, usize, usize)>,
+    sub: Vec<f64>,
+    x1: Vec<f64>,
+    xr: Vec<f64>,
+    jac: Vec<f64>,
+    rhs: Vec<[f64; 2]>,
+    fa: Vec<f64>,
+}
+
+/// Lengthen `v` to at least `len` (new entries `fill`); shorter requests leave it as it is.
+#[inline]
+fn grow<T: Copy>(v: &mut Vec<T>, len: usize, fill: T) {
+    if v.len() < len {
+        v.resize(len, fill);
+    }
+}
+
+thread_local! {
+    /// Taken out (`Cell::take`) for a call and put back after it: no borrow state, no panic.
+    static NEWTON_SCRATCH: Cell<NewtonScratch> = Cell::new(NewtonScratch::default());
 }
 
 /// Σ x_k·y_k over the common length, four partial sums (independent chains; no bounds checks).
@@ -1278,8 +1332,13 @@ mod kernel_tests {
             let f_floor = 1e-9 * force / pos.len() as f64;
             let (mut fa, mut fb) = (start.clone(), start);
             let (mut ia, mut ib) = (0, 0);
-            let xa = ltca.newton_impl::<false>(&pos, force, &active, &mut fa, f_floor, &mut ia);
-            let xb = unsafe { ltca.newton_avx(&pos, force, &active, &mut fb, f_floor, &mut ib) };
+            let mut sa = NewtonScratch::default();
+            let xa =
+                ltca.newton_impl::<false>(&pos, force, &active, &mut fa, f_floor, &mut ia, &mut sa);
+            let mut sb = NewtonScratch::default();
+            let xb = unsafe {
+                ltca.newton_avx(&pos, force, &active, &mut fb, f_floor, &mut ib, &mut sb)
+            };
             let (xa, xb) = (xa.unwrap(), xb.unwrap());
             assert_eq!(xa.to_bits(), xb.to_bits(), "position {i}: approach");
             assert!(ia == ib && ia > 1, "position {i}: iterations {ia} {ib}");
@@ -1355,7 +1414,11 @@ mod kernel_tests {
             assert_eq!(a.to_bits(), dot(&x, &y).to_bits(), "dot, n {n}");
             let (b1, b2) = unsafe { dot2_avx(&x, &x2, &y) };
             let (c1, c2) = dot2(&x, &x2, &y);
-            assert_eq!((b1.to_bits(), b2.to_bits()), (c1.to_bits(), c2.to_bits()), "dot2, n {n}");
+            assert_eq!(
+                (b1.to_bits(), b2.to_bits()),
+                (c1.to_bits(), c2.to_bits()),
+                "dot2, n {n}"
+            );
         }
         for n in 1..24 {
             let g: Vec<f64> = (0..n * n).map(|_| rnd()).collect();
