@@ -879,6 +879,7 @@ impl<'a> Ltca<'a> {
     /// the same values bit for bit as the baseline x86-64 code, `tests` in `kernel_tests`.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
+    #[allow(clippy::too_many_arguments)] // newton's arguments and its work buffers
     unsafe fn newton_avx(
         &self,
         pos: &Position,
@@ -895,6 +896,7 @@ impl<'a> Ltca<'a> {
     /// The Newton loop; `AVX`: the Cholesky kernel uses the AVX dot products (only where the
     /// caller is compiled for AVX, i.e. from [`Ltca::newton_avx`]).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // newton's arguments and its work buffers
     fn newton_impl<const AVX: bool>(
         &self,
         pos: &Position,
