@@ -23,6 +23,7 @@ use crate::edge::{EdgeTable, arc_turn, blended_radius};
 use crate::geometry::PairGeometry;
 use crate::params::Params;
 use crate::surface::{Gear, Surfaces, slice_positions};
+use std::cell::Cell;
 use std::fmt;
 use std::sync::{Arc, OnceLock};
 
@@ -855,18 +856,30 @@ impl<'a> Ltca<'a> {
     ) -> Result<f64, LtcaError> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
-            // SAFETY: the CPU supports AVX (checked above)
-            return unsafe { self.newton_avx(pos, force, active, f, f_floor, iterations) };
+            return NEWTON_SCRATCH.with(|cell| {
+                let mut s = cell.take();
+                // SAFETY: the CPU supports AVX (checked above)
+                let r =
+                    unsafe { self.newton_avx(pos, force, active, f, f_floor, iterations, &mut s) };
+                cell.set(s);
+                r
+            });
         }
-        self.newton_impl(pos, force, active, f, f_floor, iterations)
+        NEWTON_SCRATCH.with(|cell| {
+            let mut s = cell.take();
+            let r = self.newton_impl::<false>(pos, force, active, f, f_floor, iterations, &mut s);
+            cell.set(s);
+            r
+        })
     }
 
-    /// [`Ltca::newton`] compiled for AVX (the four partial sums of the Cholesky kernel's dot
-    /// products in one register). The same operations in the same order (AVX adds no fused
-    /// multiply-add, floating-point sums are not reassociated): the same values bit for bit as
-    /// the baseline x86-64 code, `tests` in `kernel_tests`.
+    /// [`Ltca::newton`] compiled for AVX, its Cholesky kernel's dot products in 256-bit registers
+    /// ([`dot_avx`], [`dot2_avx`]: the four partial sums in one register). The same operations in
+    /// the same order (AVX adds no fused multiply-add, floating-point sums are not reassociated):
+    /// the same values bit for bit as the baseline x86-64 code, `tests` in `kernel_tests`.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
+    #[allow(clippy::too_many_arguments)] // newton's arguments and its work buffers
     unsafe fn newton_avx(
         &self,
         pos: &Position,
@@ -875,12 +888,16 @@ impl<'a> Ltca<'a> {
         f: &mut [f64],
         f_floor: f64,
         iterations: &mut usize,
+        scratch: &mut NewtonScratch,
     ) -> Result<f64, LtcaError> {
-        self.newton_impl(pos, force, active, f, f_floor, iterations)
+        self.newton_impl::<true>(pos, force, active, f, f_floor, iterations, scratch)
     }
 
+    /// The Newton loop; `AVX`: the Cholesky kernel uses the AVX dot products (only where the
+    /// caller is compiled for AVX, i.e. from [`Ltca::newton_avx`]).
     #[inline(always)]
-    fn newton_impl(
+    #[allow(clippy::too_many_arguments)] // newton's arguments and its work buffers
+    fn newton_impl<const AVX: bool>(
         &self,
         pos: &Position,
         force: f64,
@@ -888,15 +905,25 @@ impl<'a> Ltca<'a> {
         f: &mut [f64],
         f_floor: f64,
         iterations: &mut usize,
+        scratch: &mut NewtonScratch,
     ) -> Result<f64, LtcaError> {
         let mut xi = 0.0;
-        let n = f.len();
         // the active points of every block and their dense flexibility sub-block, gathered once
         // (the active set is fixed during the Newton loop): (block start, first index into
         // `idx`, count, offset into `sub`)
-        let mut idx: Vec<usize> = Vec::with_capacity(n);
-        let mut groups: Vec<(usize, usize, usize, usize)> = Vec::with_capacity(pos.blocks.len());
-        let mut sub: Vec<f64> = Vec::new();
+        let NewtonScratch {
+            idx,
+            groups,
+            sub,
+            x1: x1_act,
+            xr: xr_act,
+            jac,
+            rhs,
+            fa,
+        } = scratch;
+        idx.clear();
+        groups.clear();
+        sub.clear();
         let mut na_max = 0;
         for (start, m, blk) in &pos.blocks {
             let first = idx.len();
@@ -913,19 +940,21 @@ impl<'a> Ltca<'a> {
             groups.push((*start, first, na, off));
             na_max = na_max.max(na);
         }
-        let mut x1_all = vec![0.0; n];
-        let mut xr_all = vec![0.0; n];
-        let mut jac = vec![0.0; na_max * na_max];
-        let mut rhs = vec![[0.0f64; 2]; na_max];
-        let mut fa = vec![0.0; na_max];
+        // J⁻¹c and J⁻¹r of the active points, in the order of `idx` (the points' loads are
+        // updated through `idx`: no pass over the inactive points per iteration)
+        // (grown, never cleared: every entry is written before it is read in each iteration)
+        grow(x1_act, idx.len(), 0.0);
+        grow(xr_act, idx.len(), 0.0);
+        grow(jac, na_max * na_max, 0.0);
+        grow(rhs, na_max, [0.0; 2]);
+        grow(fa, na_max, 0.0);
         let mut dmax_prev = f64::INFINITY;
         for it in 0..100 {
             *iterations += 1;
-            // x1_all, xr_all: every active entry is written below, only active ones are read
             let mut s1 = 0.0;
             let mut sr = 0.0;
             let mut sum_f = 0.0;
-            for &(start, first, na, off) in &groups {
+            for &(start, first, na, off) in groups.iter() {
                 let ids = &idx[first..first + na];
                 let sb = &sub[off..off + na * na];
                 let jac = &mut jac[..na * na];
@@ -949,7 +978,7 @@ impl<'a> Ltca<'a> {
                     rhs[a_] = [c, lf + u + pos.clearance[gi] - c * xi];
                     sum_f += c * f[gi];
                 }
-                if !cholesky_small(jac, na) {
+                if !cholesky_small::<AVX>(jac, na) {
                     return Err(LtcaError(format!(
                         "contact Jacobian not positive definite at phase {}",
                         pos.phase
@@ -958,8 +987,8 @@ impl<'a> Ltca<'a> {
                 cholesky_solve2(jac, na, rhs);
                 for (a_, &ii) in ids.iter().enumerate() {
                     let c = pos.lever[start + ii];
-                    x1_all[start + ii] = rhs[a_][0];
-                    xr_all[start + ii] = rhs[a_][1];
+                    x1_act[first + a_] = rhs[a_][0];
+                    xr_act[first + a_] = rhs[a_][1];
                     s1 += c * rhs[a_][0];
                     sr += c * rhs[a_][1];
                 }
@@ -970,10 +999,12 @@ impl<'a> Ltca<'a> {
             // load range); the damped step still keeps Σ F = P since both parts scale together
             let damping = if it < 25 { 1.0 } else { 0.5 };
             let mut dmax: f64 = 0.0;
-            for i in 0..f.len() {
-                if active[i] {
-                    let df = damping * (dxi * x1_all[i] - xr_all[i]);
-                    f[i] += df;
+            for &(start, first, na, _) in groups.iter() {
+                let ids = &idx[first..first + na];
+                let (x1, xr) = (&x1_act[first..first + na], &xr_act[first..first + na]);
+                for ((&ii, &a1), &ar) in ids.iter().zip(x1).zip(xr) {
+                    let df = damping * (dxi * a1 - ar);
+                    f[start + ii] += df;
                     dmax = dmax.max(df.abs());
                 }
             }
@@ -1045,6 +1076,33 @@ impl<'a> Ltca<'a> {
     }
 }
 
+/// Work buffers of the Newton loop, one set per thread reused by every call (nothing carries
+/// over: a call overwrites every entry it reads). Saves the loop's allocations per call.
+#[derive(Default)]
+struct NewtonScratch {
+    idx: Vec<usize>,
+    groups: Vec<(usize, usize, usize, usize)>,
+    sub: Vec<f64>,
+    x1: Vec<f64>,
+    xr: Vec<f64>,
+    jac: Vec<f64>,
+    rhs: Vec<[f64; 2]>,
+    fa: Vec<f64>,
+}
+
+/// Lengthen `v` to at least `len` (new entries `fill`); shorter requests leave it as it is.
+#[inline]
+fn grow<T: Copy>(v: &mut Vec<T>, len: usize, fill: T) {
+    if v.len() < len {
+        v.resize(len, fill);
+    }
+}
+
+thread_local! {
+    /// Taken out (`Cell::take`) for a call and put back after it: no borrow state, no panic.
+    static NEWTON_SCRATCH: Cell<NewtonScratch> = Cell::new(NewtonScratch::default());
+}
+
 /// Σ x_k·y_k over the common length, four partial sums (independent chains; no bounds checks).
 #[inline(always)]
 fn dot(x: &[f64], y: &[f64]) -> f64 {
@@ -1094,14 +1152,33 @@ fn dot2(x1: &[f64], x2: &[f64], y: &[f64]) -> (f64, f64) {
 /// In-place Cholesky factorization A = L·Lᵀ of a small dense symmetric positive definite matrix
 /// (row-major n×n; the lower triangle is read and overwritten by L, row-oriented left-looking
 /// variant with contiguous dot products, two rows per pass). Returns false if a pivot is not
-/// positive.
+/// positive. `AVX`: the dot products of [`dot_avx`]/[`dot2_avx`] (bit for bit those of
+/// [`dot`]/[`dot2`]); only for callers compiled with AVX enabled.
 #[inline(always)]
-fn cholesky_small(a: &mut [f64], n: usize) -> bool {
+fn cholesky_small<const AVX: bool>(a: &mut [f64], n: usize) -> bool {
+    #[inline(always)]
+    fn d1<const AVX: bool>(x: &[f64], y: &[f64]) -> f64 {
+        #[cfg(target_arch = "x86_64")]
+        if AVX {
+            // SAFETY: AVX = true only in code compiled for (and run on) a CPU with AVX
+            return unsafe { dot_avx(x, y) };
+        }
+        dot(x, y)
+    }
+    #[inline(always)]
+    fn d2<const AVX: bool>(x1: &[f64], x2: &[f64], y: &[f64]) -> (f64, f64) {
+        #[cfg(target_arch = "x86_64")]
+        if AVX {
+            // SAFETY: as in d1
+            return unsafe { dot2_avx(x1, x2, y) };
+        }
+        dot2(x1, x2, y)
+    }
     let a = &mut a[..n * n];
     for j in 0..n {
         let (_, rest) = a.split_at_mut(j * n);
         let (row_j, below) = rest.split_at_mut(n);
-        let d = row_j[j] - dot(&row_j[..j], &row_j[..j]);
+        let d = row_j[j] - d1::<AVX>(&row_j[..j], &row_j[..j]);
         if !(d > 0.0) {
             return false;
         }
@@ -1111,15 +1188,92 @@ fn cholesky_small(a: &mut [f64], n: usize) -> bool {
         let mut pairs = below.chunks_exact_mut(2 * n);
         for two in &mut pairs {
             let (r1, r2) = two.split_at_mut(n);
-            let (s1, s2) = dot2(&r1[..j], &r2[..j], lj);
+            let (s1, s2) = d2::<AVX>(&r1[..j], &r2[..j], lj);
             r1[j] = (r1[j] - s1) / d;
             r2[j] = (r2[j] - s2) / d;
         }
         for row_i in pairs.into_remainder().chunks_exact_mut(n) {
-            row_i[j] = (row_i[j] - dot(&row_i[..j], lj)) / d;
+            row_i[j] = (row_i[j] - d1::<AVX>(&row_i[..j], lj)) / d;
         }
     }
     true
+}
+
+/// [`dot`] with its four partial sums in one 256-bit register: lane l sums the products
+/// x_k·y_k, k ≡ l (mod 4), in the same order, then (s₀ + s₁) + (s₂ + s₃) + tail as [`dot`]
+/// does (bit for bit its value: no fused multiply-add, no reassociation).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn dot_avx(x: &[f64], y: &[f64]) -> f64 {
+    use std::arch::x86_64::*;
+    let n = x.len().min(y.len());
+    let m = n & !3;
+    let (px, py) = (x.as_ptr(), y.as_ptr());
+    let mut acc = _mm256_setzero_pd();
+    let mut k = 0;
+    while k < m {
+        // SAFETY: k + 4 <= m <= n, within both slices
+        let (a, b) = unsafe { (_mm256_loadu_pd(px.add(k)), _mm256_loadu_pd(py.add(k))) };
+        acc = _mm256_add_pd(acc, _mm256_mul_pd(a, b));
+        k += 4;
+    }
+    // [s0 + s1, s0 + s1, s2 + s3, s2 + s3], then the two halves added
+    let h = _mm256_add_pd(acc, _mm256_permute_pd(acc, 0b0101));
+    let s = _mm_add_sd(_mm256_castpd256_pd128(h), _mm256_extractf128_pd(h, 1));
+    let mut tail = 0.0;
+    for (a, b) in x[m..n].iter().zip(&y[m..n]) {
+        tail += a * b;
+    }
+    _mm_cvtsd_f64(s) + tail
+}
+
+/// [`dot2`] with 256-bit registers as [`dot_avx`] (each result bit for bit [`dot`]'s).
+///
+/// # Safety
+/// The CPU must support AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+#[inline]
+unsafe fn dot2_avx(x1: &[f64], x2: &[f64], y: &[f64]) -> (f64, f64) {
+    use std::arch::x86_64::*;
+    let n = x1.len().min(x2.len()).min(y.len());
+    let m = n & !3;
+    let (p1, p2, py) = (x1.as_ptr(), x2.as_ptr(), y.as_ptr());
+    let mut acc1 = _mm256_setzero_pd();
+    let mut acc2 = _mm256_setzero_pd();
+    let mut k = 0;
+    while k < m {
+        // SAFETY: k + 4 <= m <= n, within all three slices
+        let (a, b, c) = unsafe {
+            (
+                _mm256_loadu_pd(p1.add(k)),
+                _mm256_loadu_pd(p2.add(k)),
+                _mm256_loadu_pd(py.add(k)),
+            )
+        };
+        acc1 = _mm256_add_pd(acc1, _mm256_mul_pd(a, c));
+        acc2 = _mm256_add_pd(acc2, _mm256_mul_pd(b, c));
+        k += 4;
+    }
+    // [a0 + a1, b0 + b1, a2 + a3, b2 + b3], then the two halves added
+    let h = _mm256_add_pd(
+        _mm256_unpacklo_pd(acc1, acc2),
+        _mm256_unpackhi_pd(acc1, acc2),
+    );
+    let s = _mm_add_pd(_mm256_castpd256_pd128(h), _mm256_extractf128_pd(h, 1));
+    let (mut t1, mut t2) = (0.0, 0.0);
+    for ((a, b), c) in x1[m..n].iter().zip(&x2[m..n]).zip(&y[m..n]) {
+        t1 += a * c;
+        t2 += b * c;
+    }
+    (
+        _mm_cvtsd_f64(s) + t1,
+        _mm_cvtsd_f64(_mm_unpackhi_pd(s, s)) + t2,
+    )
 }
 
 /// Solve L·Lᵀ·x = b for two right-hand sides in place (L from [`cholesky_small`]).
@@ -1180,8 +1334,13 @@ mod kernel_tests {
             let f_floor = 1e-9 * force / pos.len() as f64;
             let (mut fa, mut fb) = (start.clone(), start);
             let (mut ia, mut ib) = (0, 0);
-            let xa = ltca.newton_impl(&pos, force, &active, &mut fa, f_floor, &mut ia);
-            let xb = unsafe { ltca.newton_avx(&pos, force, &active, &mut fb, f_floor, &mut ib) };
+            let mut sa = NewtonScratch::default();
+            let xa =
+                ltca.newton_impl::<false>(&pos, force, &active, &mut fa, f_floor, &mut ia, &mut sa);
+            let mut sb = NewtonScratch::default();
+            let xb = unsafe {
+                ltca.newton_avx(&pos, force, &active, &mut fb, f_floor, &mut ib, &mut sb)
+            };
             let (xa, xb) = (xa.unwrap(), xb.unwrap());
             assert_eq!(xa.to_bits(), xb.to_bits(), "position {i}: approach");
             assert!(ia == ib && ia > 1, "position {i}: iterations {ia} {ib}");
@@ -1216,7 +1375,7 @@ mod kernel_tests {
             }
             let b: Vec<[f64; 2]> = (0..n).map(|_| [rnd(), rnd()]).collect();
             let mut l = a.clone();
-            assert!(cholesky_small(&mut l, n));
+            assert!(cholesky_small::<false>(&mut l, n));
             let mut x = b.clone();
             cholesky_solve2(&l, n, &mut x);
             for c in 0..2 {
@@ -1227,6 +1386,57 @@ mod kernel_tests {
             }
         }
         let mut ind = vec![1.0, 2.0, 2.0, 1.0];
-        assert!(!cholesky_small(&mut ind, 2));
+        assert!(!cholesky_small::<false>(&mut ind, 2));
+    }
+
+    /// The AVX dot products and the Cholesky factor built from them are bit for bit the
+    /// baseline's, for every length (the 4-wide chunks and the tails).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx_dot_products_and_cholesky_are_bit_identical() {
+        if !std::arch::is_x86_feature_detected!("avx") {
+            return;
+        }
+        #[target_feature(enable = "avx")]
+        unsafe fn chol_avx(a: &mut [f64], n: usize) -> bool {
+            cholesky_small::<true>(a, n)
+        }
+        let mut seed = 987654321u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for n in 0..40 {
+            let x: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let x2: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let y: Vec<f64> = (0..n).map(|_| rnd() * 1e-3).collect();
+            let a = unsafe { dot_avx(&x, &y) };
+            assert_eq!(a.to_bits(), dot(&x, &y).to_bits(), "dot, n {n}");
+            let (b1, b2) = unsafe { dot2_avx(&x, &x2, &y) };
+            let (c1, c2) = dot2(&x, &x2, &y);
+            assert_eq!(
+                (b1.to_bits(), b2.to_bits()),
+                (c1.to_bits(), c2.to_bits()),
+                "dot2, n {n}"
+            );
+        }
+        for n in 1..24 {
+            let g: Vec<f64> = (0..n * n).map(|_| rnd()).collect();
+            let mut a = vec![0.0; n * n];
+            for i in 0..n {
+                for j in 0..n {
+                    a[i * n + j] = (0..n).map(|k| g[i * n + k] * g[j * n + k]).sum::<f64>()
+                        + if i == j { 0.1 } else { 0.0 };
+                }
+            }
+            let (mut la, mut lb) = (a.clone(), a);
+            assert!(cholesky_small::<false>(&mut la, n));
+            assert!(unsafe { chol_avx(&mut lb, n) });
+            for (p, q) in la.iter().zip(&lb) {
+                assert_eq!(p.to_bits(), q.to_bits(), "cholesky, n {n}");
+            }
+        }
     }
 }
