@@ -21,9 +21,11 @@ fi
 if [ "$(.venv/bin/python -c 'import gearwearpy.paths as p; print(p.ROOT)' 2>/dev/null)" != "$PWD" ]; then
     .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-deps -e python
 fi
-# Debian packages: xmllint (schema checks of the tests) and libtbb12 (the ecos engine of ecospy)
+# Debian packages: xmllint (schema checks of the tests), libtbb12 (the ecos engine of ecospy) and
+# GNU time (the paired timing of gearwearpy.paired_time)
 missing=()
 command -v xmllint >/dev/null 2>&1 || missing+=(libxml2-utils)
+[ -x /usr/bin/time ] || missing+=(time)
 { ldconfig -p 2>/dev/null || /sbin/ldconfig -p 2>/dev/null; } | grep -q "libtbb.so.12" || missing+=(libtbb12)
 if [ ${#missing[@]} -gt 0 ]; then
     if [ "$(id -u)" = 0 ]; then
