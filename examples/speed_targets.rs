@@ -18,6 +18,10 @@ use gearwear::{
 };
 use std::time::Instant;
 
+// the FMI 3 instance helpers of the integration tests (yuan2025, a recording logger)
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 fn median(v: &[f64]) -> f64 {
     let mut s = v.to_vec();
     s.sort_by(|a, b| a.partial_cmp(b).unwrap());
@@ -88,24 +92,10 @@ fn steps(n: usize, accel: f64, lags: &[f64]) {
 
 fn state(count: usize) {
     use gearwear::fmi::*;
-    use std::ptr::{null, null_mut};
-    let tok =
-        std::ffi::CString::new(instantiation_token(&Params::preset("yuan2025").unwrap())).unwrap();
+    use std::ptr::null_mut;
+    let msgs = common::log::Msgs::default();
     unsafe {
-        let inst = fmi3InstantiateCoSimulation(
-            c"bench".as_ptr(),
-            tok.as_ptr(),
-            null(),
-            false,
-            false,
-            false,
-            false,
-            null(),
-            0,
-            null_mut(),
-            None,
-            null(),
-        );
+        let inst = common::fmi3::instantiate(&msgs);
         assert!(!inst.is_null());
         assert_eq!(
             fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
@@ -170,15 +160,7 @@ fn main() {
     while i < args.len() {
         match args[i].as_str() {
             "table" => {
-                let count = args
-                    .get(i + 1)
-                    .and_then(|a| a.parse().ok())
-                    .unwrap_or(5usize);
-                i += if args.get(i + 1).is_some_and(|a| a.parse::<usize>().is_ok()) {
-                    2
-                } else {
-                    1
-                };
+                let count = count_after(&args, &mut i);
                 table(count);
             }
             "steps" => {
@@ -197,20 +179,26 @@ fn main() {
                 steps(n, accel, &lags);
             }
             "state" => {
-                let count = args
-                    .get(i + 1)
-                    .and_then(|a| a.parse().ok())
-                    .unwrap_or(5usize);
-                i += if args.get(i + 1).is_some_and(|a| a.parse::<usize>().is_ok()) {
-                    2
-                } else {
-                    1
-                };
+                let count = count_after(&args, &mut i);
                 state(count);
             }
             a => panic!(
                 "unknown argument {a} (table [COUNT] | steps [STEPS [ACCEL [LAGS...]]] | state [COUNT])"
             ),
+        }
+    }
+}
+
+/// The optional COUNT after the word at `args[*i]` (default 5); advances `i` past both.
+fn count_after(args: &[String], i: &mut usize) -> usize {
+    match args.get(*i + 1).and_then(|a| a.parse().ok()) {
+        Some(n) => {
+            *i += 2;
+            n
+        }
+        None => {
+            *i += 1;
+            5
         }
     }
 }

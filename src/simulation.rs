@@ -1393,17 +1393,9 @@ impl Simulation {
                 if lag == 0 {
                     return self.surface_update();
                 }
-                let mut u =
-                    PendingUpdate::new(self.steps + lag, &self.surfaces, self.design_torque);
-                let model = self.drive_model();
-                u.start(
-                    &self.params,
-                    &self.geo,
-                    &self.surfaces,
-                    model,
-                    self.params.threads == 1,
-                );
+                let u = PendingUpdate::new(self.steps + lag, &self.surfaces, self.design_torque);
                 self.pending_update = Some(u);
+                self.start_update_build();
                 Ok(())
             }
             Some(u) if self.steps >= u.apply_at => self.apply_pending_update(),
@@ -1411,20 +1403,21 @@ impl Simulation {
                 let lag = self.params.wear.update_lag as u64 * self.params.steps_per_mesh as u64;
                 if u.idle() {
                     // restored from a serialized state: start the build again
-                    let model = self.drive_model();
-                    let u = self.pending_update.as_mut().expect("pending");
-                    u.start(
-                        &self.params,
-                        &self.geo,
-                        &self.surfaces,
-                        model,
-                        self.params.threads == 1,
-                    );
+                    self.start_update_build();
                 }
                 let u = self.pending_update.as_ref().expect("pending");
                 u.progress(self.steps, lag);
                 Ok(())
             }
+        }
+    }
+
+    /// Start (or restart, after a restore) the build of the lagged surface update in flight.
+    fn start_update_build(&mut self) {
+        let model = self.drive_model();
+        let threads = self.params.threads == 1;
+        if let Some(u) = self.pending_update.as_mut() {
+            u.start(&self.params, &self.geo, &self.surfaces, model, threads);
         }
     }
 
