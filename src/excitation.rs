@@ -265,6 +265,64 @@ pub fn phase_bracket(positions: usize, phase: f64) -> (usize, usize, f64, bool) 
     }
 }
 
+/// The point-load and length rows at a tabulated position (phase weight t = 0) of
+/// [`MeshTables::point_loads_lengths`]: the load bracket's two rows, the position's length row
+/// and the candidate zone [a, e] that a point's g = g0 + g_phase must lie in.
+struct OnPosition<'a> {
+    g0: &'a [f64],
+    g_phase: f64,
+    zone: (f64, f64),
+    /// Load weight s of the upper level.
+    s: f64,
+    loads: (&'a [f64], &'a [f64]),
+    lengths: &'a [f64],
+}
+
+impl OnPosition<'_> {
+    /// loads_i = (1−s)·l0_i + s·l1_i + 0, lengths_i = (1−s)·e_i + s·e_i + 0 inside the zone, +0
+    /// outside. Where the CPU has AVX the same expressions run four points to a register (no
+    /// fused multiply-add: the same values bit for bit, `avx_interpolation_is_bit_identical`).
+    #[inline]
+    fn interpolate(&self, loads: &mut [f64], lengths: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU supports AVX (checked above)
+            unsafe { self.interpolate_avx(loads, lengths) };
+            return;
+        }
+        self.interpolate_impl(loads, lengths);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn interpolate_avx(&self, loads: &mut [f64], lengths: &mut [f64]) {
+        self.interpolate_impl(loads, lengths);
+    }
+
+    /// Branch-free: the zone test is a bit mask (NaN counts as inside, as `!(g < a || g > e)`).
+    #[inline(always)]
+    fn interpolate_impl(&self, loads: &mut [f64], lengths: &mut [f64]) {
+        let m = loads.len().min(lengths.len());
+        let (g0, l0, l1, e0) = (
+            &self.g0[..m],
+            &self.loads.0[..m],
+            &self.loads.1[..m],
+            &self.lengths[..m],
+        );
+        let (loads, lengths) = (&mut loads[..m], &mut lengths[..m]);
+        let (a, e) = self.zone;
+        let (s, g_phase) = (self.s, self.g_phase);
+        for idx in 0..m {
+            let g = g0[idx] + g_phase;
+            let keep = (!(g < a || g > e) as u64).wrapping_neg();
+            let x = ((1.0 - s) * l0[idx] + s * l1[idx]) + 0.0;
+            let y = ((1.0 - s) * e0[idx] + s * e0[idx]) + 0.0;
+            loads[idx] = f64::from_bits(x.to_bits() & keep);
+            lengths[idx] = f64::from_bits(y.to_bits() & keep);
+        }
+    }
+}
+
 /// Calls `f(idx)` once for every index of the ascending lists `a` and `b − shift` (the entries
 /// of `b` below `shift` dropped), in ascending order.
 #[inline(always)]
@@ -840,17 +898,17 @@ impl MeshTables {
         let (a, e) = (zs - reach, ze + reach);
         let g_phase = phase * self.base_pitch;
         if t == 0.0 {
-            // on a tabulated position: a pass without branches (vectorizable), then the sum in
-            // index order (an out-of-zone point's +0.0 adds nothing)
-            let (l00, l01, e00, e01) = (&l00[..m], &l01[..m], &e00[..m], &e01[..m]);
-            for idx in 0..m {
-                let g = g0[idx] + g_phase;
-                let inside = !(g < a || g > e);
-                let x = ((1.0 - s) * l00[idx] + s * l01[idx]) + 0.0;
-                let y = ((1.0 - s) * e00[idx] + s * e01[idx]) + 0.0;
-                loads[idx] = if inside { x } else { 0.0 };
-                lengths[idx] = if inside { y } else { 0.0 };
-            }
+            // on a tabulated position: a pass without branches, then the sum in index order
+            // (an out-of-zone point's +0.0 adds nothing)
+            let rows = OnPosition {
+                g0,
+                g_phase,
+                zone: (a, e),
+                s,
+                loads: (l00, l01),
+                lengths: e00,
+            };
+            rows.interpolate(loads, lengths);
             return loads.iter().fold(0.0, |sum, &x| sum + x);
         }
         let mut sum = 0.0;
@@ -1075,6 +1133,60 @@ pub fn peak_to_peak(curve: &[f64]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The AVX copy of the on-position interpolation pass gives the baseline x86-64 pass's values
+    /// bit for bit, also for the zone bounds, NaN positions and −0 table values, and the branchy
+    /// form `if inside { x } else { 0 }` of the same expressions.
+    #[test]
+    fn avx_interpolation_is_bit_identical() {
+        let m = 203;
+        let mut x = 0.618f64;
+        let mut rand = move || {
+            x = (x * 997.0 + 0.4321).fract();
+            x
+        };
+        let mut g0: Vec<f64> = (0..m).map(|_| 0.1 * rand() - 0.02).collect();
+        g0[3] = f64::NAN;
+        let (a, e) = (0.01, 0.05);
+        g0[5] = a;
+        g0[6] = e;
+        let row = |r: &mut dyn FnMut() -> f64| -> Vec<f64> {
+            (0..m)
+                .map(|k| if k % 17 == 0 { -0.0 } else { 1e4 * r() })
+                .collect()
+        };
+        let (l0, l1, len) = (row(&mut rand), row(&mut rand), row(&mut rand));
+        for s in [0.0, 0.3, 0.999, 1.0] {
+            let rows = OnPosition {
+                g0: &g0,
+                g_phase: 0.0,
+                zone: (a, e),
+                s,
+                loads: (&l0, &l1),
+                lengths: &len,
+            };
+            let (mut la, mut ea) = (vec![1.0; m], vec![1.0; m]);
+            rows.interpolate_impl(&mut la, &mut ea);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            let (mut lr, mut er) = (vec![0.0; m], vec![0.0; m]);
+            for k in 0..m {
+                let inside = !(g0[k] < a || g0[k] > e);
+                let xl = ((1.0 - s) * l0[k] + s * l1[k]) + 0.0;
+                let xe = ((1.0 - s) * len[k] + s * len[k]) + 0.0;
+                lr[k] = if inside { xl } else { 0.0 };
+                er[k] = if inside { xe } else { 0.0 };
+            }
+            assert_eq!(bits(&la), bits(&lr), "s = {s}");
+            assert_eq!(bits(&ea), bits(&er), "s = {s}");
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx") {
+                let (mut lb, mut eb) = (vec![1.0; m], vec![1.0; m]);
+                unsafe { rows.interpolate_avx(&mut lb, &mut eb) };
+                assert_eq!(bits(&la), bits(&lb), "s = {s}");
+                assert_eq!(bits(&ea), bits(&eb), "s = {s}");
+            }
+        }
+    }
 
     /// Σ (1 − c)·F over every point, in index order: [`MeshTables::lever_deficit`] as a pass
     /// over all points (the reference of its per-position lever lists).

@@ -130,8 +130,44 @@ struct TwinCrossing {
     old: u32,
     new: u32,
     frac: f64,
-    /// Field index of the pinion and of the wheel node.
-    node: [u32; 2],
+    /// The pinion and the wheel node.
+    node: [PlannedNode; 2],
+}
+
+/// A crossed node's field index and constants, copied from its [`GearNodes`] into the plan so
+/// that a step reads them in sequence (the same values: the plan is rebuilt with the constants).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct PlannedNode {
+    c_w: f64,
+    c_p: f64,
+    c_a: f64,
+    c_f: f64,
+    slide: f64,
+    idx: u32,
+}
+
+impl PlannedNode {
+    fn of(nodes: &GearNodes, idx: u32) -> PlannedNode {
+        let i = idx as usize;
+        PlannedNode {
+            c_w: nodes.c_w[i],
+            c_p: nodes.c_p[i],
+            c_a: nodes.c_a[i],
+            c_f: nodes.c_f[i],
+            slide: nodes.slide[i],
+            idx,
+        }
+    }
+}
+
+/// A crossing without a twin: [`Crossing`] with its node's constants.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct SingleCrossing {
+    old: u32,
+    new: u32,
+    frac: f64,
+    gear: u8,
+    node: PlannedNode,
 }
 
 /// The crossings of each step index as twins and single crossings. Within a step every node is
@@ -142,11 +178,12 @@ struct TwinPlan {
     /// Step s: `twins[steps[s][0]..steps[s][1]]`, `singles[steps[s][2]..steps[s][3]]`.
     steps: Vec<[u32; 4]>,
     twins: Vec<TwinCrossing>,
-    singles: Vec<Crossing>,
+    singles: Vec<SingleCrossing>,
 }
 
 impl TwinPlan {
-    fn of(schedule: &[Vec<Crossing>]) -> TwinPlan {
+    /// The plan of `schedule` with the constants of the `gears`' nodes (pinion, wheel).
+    fn of(schedule: &[Vec<Crossing>], gears: [&GearNodes; 2]) -> TwinPlan {
         let n: usize = schedule.iter().map(Vec::len).sum();
         let longest = schedule.iter().map(Vec::len).max().unwrap_or(0);
         // the twins of each step (indices into it), then exact buffers
@@ -223,11 +260,25 @@ impl TwinPlan {
                     old: c.old,
                     new: c.new,
                     frac: c.frac,
-                    node: [c.node, cs[wi].node],
+                    node: [
+                        PlannedNode::of(gears[0], c.node),
+                        PlannedNode::of(gears[1], cs[wi].node),
+                    ],
                 });
             }
             plan.singles
-                .extend(cs.iter().zip(&used).filter(|(_, u)| !**u).map(|(c, _)| *c));
+                .extend(
+                    cs.iter()
+                        .zip(&used)
+                        .filter(|(_, u)| !**u)
+                        .map(|(c, _)| SingleCrossing {
+                            old: c.old,
+                            new: c.new,
+                            frac: c.frac,
+                            gear: c.gear,
+                            node: PlannedNode::of(gears[c.gear as usize], c.node),
+                        }),
+                );
             plan.steps
                 .push([t0, plan.twins.len() as u32, s0, plan.singles.len() as u32]);
         }
@@ -376,6 +427,13 @@ impl WearModel {
             g.c_f.iter_mut().for_each(|c| *c *= r);
             g.c_w.iter_mut().for_each(|c| *c *= rw);
         }
+        // the plan carries the node constants
+        self.twin_plan = TwinPlanCache(Some(Arc::new(self.new_twin_plan())));
+    }
+
+    /// The [`TwinPlan`] of the schedule with the current node constants.
+    fn new_twin_plan(&self) -> TwinPlan {
+        TwinPlan::of(&self.schedule, [&self.pinion, &self.wheel])
     }
 }
 
@@ -598,7 +656,7 @@ impl WearModel {
         w.schedule = (0..spm)
             .map(|s| w.build_schedule(s, geo.pair_slots()))
             .collect();
-        w.twin_plan = TwinPlanCache(Some(Arc::new(TwinPlan::of(&w.schedule))));
+        w.twin_plan = TwinPlanCache(Some(Arc::new(w.new_twin_plan())));
         if !w.edges.is_empty() {
             w.edge_plan = EdgePlanCache(Some(Arc::new(w.build_edge_plan(s, geo.pair_slots()))));
         }
@@ -823,7 +881,7 @@ impl WearModel {
         ];
         if self.twin_plan.0.is_none() {
             // after a restore (the plan is derived data, not state)
-            self.twin_plan = TwinPlanCache(Some(Arc::new(TwinPlan::of(&self.schedule))));
+            self.twin_plan = TwinPlanCache(Some(Arc::new(self.new_twin_plan())));
         }
         let st = NodeStep {
             omega07,
@@ -864,8 +922,8 @@ impl WearModel {
             };
             let sw = w.sqrt();
             let mut film = f64::NAN;
-            for (g, &node) in gears.iter_mut().zip(&c.node) {
-                reached |= g.book(node as usize, w, sw, &mut film, &st);
+            for (g, node) in gears.iter_mut().zip(&c.node) {
+                reached |= g.book(node, w, sw, &mut film, &st);
             }
         }
         for c in &plan.singles[s0 as usize..s1 as usize] {
@@ -873,7 +931,7 @@ impl WearModel {
                 continue;
             };
             let mut film = f64::NAN;
-            reached |= gears[c.gear as usize].book(c.node as usize, w, w.sqrt(), &mut film, &st);
+            reached |= gears[c.gear as usize].book(&c.node, w, w.sqrt(), &mut film, &st);
         }
         self.crossings += crossings;
         if !self.edges.is_empty() {
@@ -1322,11 +1380,6 @@ struct NodeStep {
 
 /// One gear's node constants, latest-passage fields and wear for the schedule's bookings.
 struct GearBook<'a> {
-    c_w: &'a [f64],
-    slide: &'a [f64],
-    c_p: &'a [f64],
-    c_a: &'a [f64],
-    c_f: &'a [f64],
     stress: &'a mut [f64],
     sliding: &'a mut [f64],
     coefficient: &'a mut [f64],
@@ -1338,27 +1391,33 @@ struct GearBook<'a> {
 
 impl<'a> GearBook<'a> {
     fn new(nodes: &'a mut GearNodes, grid: &'a mut FlankGrid, weight: f64) -> GearBook<'a> {
+        // fields of one length (one bounds check per booking)
+        let n = [
+            nodes.stress.len(),
+            nodes.sliding.len(),
+            nodes.coefficient.len(),
+            grid.wear.len(),
+            grid.wear_applied.len(),
+        ]
+        .into_iter()
+        .min()
+        .unwrap_or(0);
         GearBook {
-            c_w: &nodes.c_w,
-            slide: &nodes.slide,
-            c_p: &nodes.c_p,
-            c_a: &nodes.c_a,
-            c_f: &nodes.c_f,
-            stress: &mut nodes.stress,
-            sliding: &mut nodes.sliding,
-            coefficient: &mut nodes.coefficient,
-            wear: &mut grid.wear,
-            applied: &grid.wear_applied,
+            stress: &mut nodes.stress[..n],
+            sliding: &mut nodes.sliding[..n],
+            coefficient: &mut nodes.coefficient[..n],
+            wear: &mut grid.wear[..n],
+            applied: &grid.wear_applied[..n],
             weight,
         }
     }
 
-    /// One passage at node `idx` with line load w, √w = `sw` (Eqs. 8–15: [`passage`], or
+    /// One passage at `node` with line load w, √w = `sw` (Eqs. 8–15: [`passage`], or
     /// [`passage_with_coefficient`] where the c_w limits decide the regime); `film` caches
     /// w^−0.13 (NaN until computed). Returns true if the live wear reached the threshold.
     #[inline(always)]
-    fn book(&mut self, idx: usize, w: f64, sw: f64, film: &mut f64, st: &NodeStep) -> bool {
-        let cw = self.c_w[idx];
+    fn book(&mut self, node: &PlannedNode, w: f64, sw: f64, film: &mut f64, st: &NodeStep) -> bool {
+        let cw = node.c_w;
         let coefficient = if w > cw * st.w_boundary {
             st.k0
         } else if w <= cw * st.w_full_film {
@@ -1367,11 +1426,12 @@ impl<'a> GearBook<'a> {
             if film.is_nan() {
                 *film = film_load_factor(w);
             }
-            tri::priest_taylor(self.c_f[idx] * st.omega07 * *film, st.k0)
+            tri::priest_taylor(node.c_f * st.omega07 * *film, st.k0)
         };
-        let stress = self.c_p[idx] * sw;
-        let sliding = tri::sliding_distance(self.c_a[idx] * sw, self.slide[idx]);
+        let stress = node.c_p * sw;
+        let sliding = tri::sliding_distance(node.c_a * sw, node.slide);
         let depth = tri::archard_depth(coefficient, stress, sliding);
+        let idx = node.idx as usize;
         self.stress[idx] = stress;
         self.sliding[idx] = sliding;
         self.coefficient[idx] = coefficient;
@@ -1764,6 +1824,32 @@ mod tests {
     /// A whole rig step from the plans ([`WearModel::accumulate_step`]: twin plan and edge plan)
     /// books what the schedule booked crossing by crossing plus the direct edge evaluation, bit
     /// for bit, in every regime of the film (speeds from 1 to 1e7 rad/s).
+    /// The twin plan carries its nodes' constants, also after a new oil temperature rescaled
+    /// the film factors ([`WearModel::scale_film`]).
+    #[test]
+    fn twin_plan_carries_the_node_constants() {
+        let p = Params::preset("yuan2025").unwrap();
+        let geo = PairGeometry::new(&p).unwrap();
+        let surfaces = Surfaces::new(&p, &geo).unwrap();
+        let mut model = WearModel::new(&p, &geo, &surfaces);
+        for r in [1.0, 0.73] {
+            model.scale_film(r);
+            let plan = model.twin_plan.0.as_deref().unwrap();
+            let gears = [&model.pinion, &model.wheel];
+            let nodes = plan
+                .twins
+                .iter()
+                .flat_map(|t| [(0, t.node[0]), (1, t.node[1])])
+                .chain(plan.singles.iter().map(|c| (c.gear as usize, c.node)));
+            let mut n = 0;
+            for (g, node) in nodes {
+                assert_eq!(node, PlannedNode::of(gears[g], node.idx), "film factor {r}");
+                n += 1;
+            }
+            assert!(n > 1000, "{n} planned crossings");
+        }
+    }
+
     #[test]
     fn rig_step_from_the_plans_books_what_the_schedule_books() {
         let mut p = Params::preset("yuan2025").unwrap();
