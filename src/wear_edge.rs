@@ -578,21 +578,31 @@ impl EdgeZone {
             if j1 < j0 {
                 continue;
             }
-            // arc nodes j0..=j1 of the slice: indices j·nf + slice
+            // arc nodes j0..=j1 of the slice: indices j·nf + slice (every nf-th entry of fields
+            // sliced alike: one bounds check per field and booking)
             let r = j0 as usize * nf + slice..j1 as usize * nf + slice + 1;
-            let nodes = own.arc_wear[r.clone()]
-                .iter_mut()
-                .step_by(nf)
-                .zip(own.arc_wear_applied[r.clone()].iter().step_by(nf))
-                .zip(self.stress[r.clone()].iter_mut().step_by(nf))
-                .zip(self.sliding[r.clone()].iter_mut().step_by(nf))
-                .zip(self.coefficient[r].iter_mut().step_by(nf));
-            for ((((h, &h_applied), s), l), k) in nodes {
-                *h += depth;
-                reached |= *h - h_applied >= threshold;
-                *s = stress;
-                *l = sliding;
-                *k = coefficient;
+            let n = r.len();
+            let (h, h_applied) = (
+                &mut own.arc_wear[r.clone()],
+                &own.arc_wear_applied[r.clone()],
+            );
+            let (s, l) = (&mut self.stress[r.clone()], &mut self.sliding[r.clone()]);
+            let k = &mut self.coefficient[r];
+            let (h, h_applied, s, l, k) = (
+                &mut h[..n],
+                &h_applied[..n],
+                &mut s[..n],
+                &mut l[..n],
+                &mut k[..n],
+            );
+            let mut i = 0;
+            while i < n {
+                h[i] += depth;
+                reached |= h[i] - h_applied[i] >= threshold;
+                s[i] = stress;
+                l[i] = sliding;
+                k[i] = coefficient;
+                i += nf;
             }
             crossings += (j1 - j0 + 1) as u64;
         }
