@@ -974,6 +974,23 @@ impl MeshTables {
         let live = self.live_points();
         let shift = if wrap { ns } else { 0 };
         let mut deficit = 0.0;
+        if t == 0.0 {
+            // on a tabulated position the second position's term is 0·d1·lo1 = ±0, which adds
+            // nothing to d0·lo0: only the points levered at the first position contribute
+            for &idx in live.levered_at(i0) {
+                let idx = idx as usize;
+                if out[idx] == 0.0 {
+                    continue;
+                }
+                let d0 = 1.0 - c0[idx];
+                if d0 == 0.0 {
+                    continue;
+                }
+                let lo0 = (1.0 - s) * v[b00 + idx] + s * v[b01 + idx];
+                deficit += d0 * lo0;
+            }
+            return deficit;
+        }
         for_each_union(live.levered_at(i0), live.levered_at(i1), shift, |idx| {
             if out[idx] == 0.0 {
                 return; // outside the zone (or unloaded): no share in Σ F either
