@@ -398,3 +398,52 @@ fn panic_becomes_fatal_and_instance_stays_freeable() {
     assert!(last_error(&msgs).contains("fatal state"));
     unsafe { fmi3FreeInstance(inst) };
 }
+
+/// The scalar outputs are evaluated once per communication point and kept across value getter
+/// calls only: a setter, a step or a state restore in between is seen by the next read.
+#[test]
+fn outputs_follow_every_call_that_changes_the_simulation() {
+    let msgs = Msgs::default();
+    let inst = instantiate(&msgs, false, None, &token());
+    let t = VarTable::new();
+    let (torque, out_torque, force) = (
+        t.vr("input_torque"),
+        t.vr("output_torque"),
+        t.vr("mesh_force"),
+    );
+    unsafe {
+        assert_eq!(
+            fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(inst), OK);
+        assert_eq!(step(inst, 0.0, 1e-3), OK);
+        let (a, f) = (get1(inst, out_torque), get1(inst, force));
+        assert_eq!(get1(inst, out_torque), a, "a second read of the same point");
+        let mut s: fmi3FMUState = null_mut();
+        assert_eq!(fmi3GetFMUState(inst, &mut s), OK);
+        // a setter between two reads
+        let v = 1600.0;
+        assert_eq!(fmi3SetFloat64(inst, &torque, 1, &v, 1), OK);
+        let b = get1(inst, out_torque);
+        assert!((b / a - 0.5).abs() < 1e-9, "output torque {a} -> {b} N m");
+        assert_eq!(
+            get1(inst, force),
+            f,
+            "the mesh force moves only with a step"
+        );
+        // a step between two reads
+        assert_eq!(step(inst, 1e-3, 1e-3), OK);
+        let f2 = get1(inst, force);
+        assert!(
+            f2 < 0.9 * f,
+            "mesh force {f} -> {f2} N after the torque step"
+        );
+        // a state restore between two reads
+        assert_eq!(fmi3SetFMUState(inst, s), OK);
+        assert_eq!(get1(inst, out_torque), a);
+        assert_eq!(get1(inst, force), f);
+        assert_eq!(fmi3FreeFMUState(inst, &mut s), OK);
+        fmi3FreeInstance(inst);
+    }
+}

@@ -175,7 +175,21 @@ pub struct Instance {
     pub start_time: f64,
     pub stop_time: Option<f64>,
     warned_array: bool,
+    /// The simulation's scalar outputs as last evaluated: kept across value getter calls only
+    /// ([`super::guard`] clears it before any other call), so that the reads of one
+    /// communication point evaluate them once.
+    pub outputs_memo: Option<crate::simulation::Outputs>,
 }
+
+/// The FMI functions that only read values: the outputs memo outlives them (every other call
+/// may change the simulation and clears it).
+pub const VALUE_GETTERS: [&str; 5] = [
+    "fmi3GetFloat64",
+    "fmi3GetInt32",
+    "fmi3GetUInt64",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+];
 
 impl Instance {
     pub fn new(
@@ -211,6 +225,7 @@ impl Instance {
             start_time: 0.0,
             stop_time: None,
             warned_array: false,
+            outputs_memo: None,
         }
     }
 
@@ -575,11 +590,14 @@ impl Instance {
         }
         let mut out = Vec::with_capacity(total);
         let mut status = OK;
-        let outputs = self
-            .sim
-            .as_ref()
-            .filter(|_| wants_scalars)
-            .map(|s| s.outputs());
+        let outputs = match (&self.sim, wants_scalars) {
+            (Some(sim), true) => Some(
+                self.outputs_memo
+                    .get_or_insert_with(|| sim.outputs())
+                    .clone(),
+            ),
+            _ => None,
+        };
         let mut short = Vec::new();
         for r in refs {
             let v = &self.table.variables()[r.index];

@@ -221,6 +221,10 @@ pub(crate) fn guard(
             ));
         }
         inst.log(OK, Cat::Calls, fname);
+        if !instance::VALUE_GETTERS.contains(&fname) {
+            // the call may change the simulation: its outputs are evaluated anew
+            inst.outputs_memo = None;
+        }
         f(inst).map_err(|m| format!("{fname}: {m}"))
     }));
     // SAFETY: as above; the closure's borrow has ended.
