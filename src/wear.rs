@@ -179,6 +179,10 @@ struct TwinPlan {
     steps: Vec<[u32; 4]>,
     twins: Vec<TwinCrossing>,
     singles: Vec<SingleCrossing>,
+    /// 1 + the largest load slot index (old or new) and node index (pinion, wheel) of any
+    /// crossing: the fields a step reads must be at least this long (checked once per step).
+    slots_needed: usize,
+    nodes_needed: [usize; 2],
 }
 
 impl TwinPlan {
@@ -246,7 +250,14 @@ impl TwinPlan {
             steps: Vec::with_capacity(schedule.len()),
             twins: Vec::with_capacity(n_twins),
             singles: Vec::with_capacity(n - 2 * n_twins),
+            slots_needed: 0,
+            nodes_needed: [0; 2],
         };
+        for c in schedule.iter().flatten() {
+            plan.slots_needed = plan.slots_needed.max(c.old.max(c.new) as usize + 1);
+            let g = &mut plan.nodes_needed[(c.gear as usize).min(1)];
+            *g = (*g).max(c.node as usize + 1);
+        }
         let mut used = Vec::with_capacity(longest);
         for (cs, twins) in schedule.iter().zip(&twins_of) {
             let (t0, s0) = (plan.twins.len() as u32, plan.singles.len() as u32);
@@ -896,18 +907,34 @@ impl WearModel {
             GearBook::new(&mut self.pinion, &mut surfaces.pinion, weights[0]),
             GearBook::new(&mut self.wheel, &mut surfaces.wheel, weights[1]),
         ];
+        // every index of the plan within the fields: checked here once, not per crossing
+        let rows = [loads_old, loads_new, lengths_old, lengths_new];
+        assert!(
+            rows.iter().all(|r| r.len() >= plan.slots_needed)
+                && gears[0].n >= plan.nodes_needed[0]
+                && gears[1].n >= plan.nodes_needed[1],
+            "internal: the wear plan does not fit the step's load rows or node fields"
+        );
         let cos_bb = self.cos_bb;
         // line load of the LTCA at the crossing: the point's load and effective length
         // interpolated alike; None without load (a crossing is counted if the load is > 0)
         let line_load = |old: u32, new: u32, frac: f64, crossings: &mut u64, n: u64| {
             let (old, new) = (old as usize, new as usize);
-            let (l0, l1) = (loads_old[old], loads_new[new]);
+            // SAFETY: old, new < slots_needed <= every row's length (asserted above)
+            let (l0, l1) =
+                unsafe { (*loads_old.get_unchecked(old), *loads_new.get_unchecked(new)) };
             let f = l0 + (l1 - l0) * frac;
             if !(f > 0.0) {
                 return None;
             }
             *crossings += n;
-            let (b0, b1) = (lengths_old[old], lengths_new[new]);
+            // SAFETY: as above
+            let (b0, b1) = unsafe {
+                (
+                    *lengths_old.get_unchecked(old),
+                    *lengths_new.get_unchecked(new),
+                )
+            };
             let len = b0 + (b1 - b0) * frac;
             if !(len > 0.0) {
                 return None;
@@ -959,7 +986,7 @@ impl WearModel {
                 w_boundary,
                 w_full_film,
             );
-            let rows = [loads_old, loads_new, lengths_old, lengths_new];
+
             reached |= self.book_edges_planned(surfaces, s_old, rows, &st);
         }
         reached
@@ -1380,6 +1407,8 @@ struct NodeStep {
 
 /// One gear's node constants, latest-passage fields and wear for the schedule's bookings.
 struct GearBook<'a> {
+    /// Length of every field below.
+    n: usize,
     stress: &'a mut [f64],
     sliding: &'a mut [f64],
     coefficient: &'a mut [f64],
@@ -1403,6 +1432,7 @@ impl<'a> GearBook<'a> {
         .min()
         .unwrap_or(0);
         GearBook {
+            n,
             stress: &mut nodes.stress[..n],
             sliding: &mut nodes.sliding[..n],
             coefficient: &mut nodes.coefficient[..n],
@@ -1432,12 +1462,17 @@ impl<'a> GearBook<'a> {
         let sliding = tri::sliding_distance(node.c_a * sw, node.slide);
         let depth = tri::archard_depth(coefficient, stress, sliding);
         let idx = node.idx as usize;
-        self.stress[idx] = stress;
-        self.sliding[idx] = sliding;
-        self.coefficient[idx] = coefficient;
-        let wv = self.wear[idx] + depth * self.weight;
-        self.wear[idx] = wv;
-        wv - self.applied[idx] >= st.threshold
+        debug_assert!(idx < self.n);
+        // SAFETY: idx < nodes_needed <= n, the length of every field (asserted per step by
+        // `accumulate_step`, the only caller)
+        unsafe {
+            *self.stress.get_unchecked_mut(idx) = stress;
+            *self.sliding.get_unchecked_mut(idx) = sliding;
+            *self.coefficient.get_unchecked_mut(idx) = coefficient;
+            let wv = *self.wear.get_unchecked(idx) + depth * self.weight;
+            *self.wear.get_unchecked_mut(idx) = wv;
+            wv - *self.applied.get_unchecked(idx) >= st.threshold
+        }
     }
 }
 

@@ -544,6 +544,21 @@ impl EdgeZone {
         let (w_own, w_mate) = (st.step.weights[self.gear], st.step.weights[1 - self.gear]);
         let (ds, na) = arc;
         let nf = self.n_face;
+        // the arc node indices of the bookings stay below na·nf: every arc field is that long
+        let arc_fields = na * nf;
+        assert!(
+            slice < nf
+                && [
+                    own.arc_wear.len(),
+                    own.arc_wear_applied.len(),
+                    self.stress.len(),
+                    self.sliding.len(),
+                    self.coefficient.len(),
+                ]
+                .iter()
+                .all(|&l| l >= arc_fields),
+            "internal: the edge arc fields are shorter than the arc's nodes"
+        );
         let threshold = st.step.threshold;
         let mut reached = false;
         let mut crossings = 0u64;
@@ -578,30 +593,21 @@ impl EdgeZone {
             if j1 < j0 {
                 continue;
             }
-            // arc nodes j0..=j1 of the slice: indices j·nf + slice (every nf-th entry of fields
-            // sliced alike: one bounds check per field and booking)
-            let r = j0 as usize * nf + slice..j1 as usize * nf + slice + 1;
-            let n = r.len();
-            let (h, h_applied) = (
-                &mut own.arc_wear[r.clone()],
-                &own.arc_wear_applied[r.clone()],
-            );
-            let (s, l) = (&mut self.stress[r.clone()], &mut self.sliding[r.clone()]);
-            let k = &mut self.coefficient[r];
-            let (h, h_applied, s, l, k) = (
-                &mut h[..n],
-                &h_applied[..n],
-                &mut s[..n],
-                &mut l[..n],
-                &mut k[..n],
-            );
-            let mut i = 0;
-            while i < n {
-                h[i] += depth;
-                reached |= h[i] - h_applied[i] >= threshold;
-                s[i] = stress;
-                l[i] = sliding;
-                k[i] = coefficient;
+            // arc nodes j0..=j1 of the slice: indices j·nf + slice
+            let mut i = j0 as usize * nf + slice;
+            let end = j1 as usize * nf + slice;
+            debug_assert!(end < arc_fields);
+            while i <= end {
+                // SAFETY: i ≤ (na − 1)·nf + slice < na·nf ≤ every arc field's length (asserted
+                // above; 0 ≤ j0 ≤ j1 ≤ na − 1, slice < nf)
+                unsafe {
+                    let h = own.arc_wear.get_unchecked_mut(i);
+                    *h += depth;
+                    reached |= *h - *own.arc_wear_applied.get_unchecked(i) >= threshold;
+                    *self.stress.get_unchecked_mut(i) = stress;
+                    *self.sliding.get_unchecked_mut(i) = sliding;
+                    *self.coefficient.get_unchecked_mut(i) = coefficient;
+                }
                 i += nf;
             }
             crossings += (j1 - j0 + 1) as u64;
