@@ -438,6 +438,16 @@ impl WearModel {
             g.c_f.iter_mut().for_each(|c| *c *= r);
             g.c_w.iter_mut().for_each(|c| *c *= rw);
         }
+        // the tip edge contacts' film too, and the edge plan's copies of it
+        for z in &mut self.edges {
+            z.c_f.iter_mut().for_each(|c| *c *= r);
+        }
+        if let Some(plan) = self.edge_plan.0.as_mut() {
+            for e in &mut Arc::make_mut(plan).events {
+                e.c_f *= r;
+                e.c_w *= rw;
+            }
+        }
         // the plan carries the node constants
         self.twin_plan = TwinPlanCache(Some(Arc::new(self.new_twin_plan())));
     }

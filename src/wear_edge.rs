@@ -190,6 +190,12 @@ impl EdgeZone {
             sliding: vec![0.0; own.arc.len() * nf],
             coefficient: vec![0.0; own.arc.len() * nf],
         };
+        // η, α at the oil temperature, as for the flank nodes (`wear::node_constants`)
+        let lub = tri::Lubricant::new(&p.lubricant);
+        let (alpha, eta) = (
+            lub.pressure_viscosity(p.oil_temperature),
+            lub.dynamic(p.oil_temperature),
+        );
         for (j, k) in kin.iter().enumerate() {
             let (rm, sa) = (k.contact.mate_roll, k.contact.arc_length);
             let u_rel = k.entrainment(e.base_radius[0]);
@@ -202,14 +208,7 @@ impl EdgeZone {
                 let idx = j * nf + kk;
                 z.c_p[idx] = max_pressure(1.0, r_n, e_star);
                 z.c_a[idx] = half_width(1.0, r_n, e_star);
-                let h1 = tri::film_thickness(
-                    p.lubricant.pressure_viscosity,
-                    p.lubricant.dynamic_viscosity,
-                    u_rel,
-                    e_prime,
-                    r_n,
-                    1.0,
-                );
+                let h1 = tri::film_thickness(alpha, eta, u_rel, e_prime, r_n, 1.0);
                 z.c_f[idx] = tri::film_ratio(h1, p.pinion.roughness_rq, p.wheel.roughness_rq);
             }
         }

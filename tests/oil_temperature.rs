@@ -159,10 +159,76 @@ fn film_factors_follow_the_oil_temperature() {
     for k in 0..c0.len() {
         assert!((run.wear_model().pinion.c_f[k] / c0[k] / r - 1.0).abs() < 1e-12);
     }
+    // the tip edge contacts' film factors too (built at the oil temperature, rescaled with it)
+    let (er, eb) = (&run.wear_model().edges, &built.wear_model().edges);
+    assert!(!er.is_empty() && er.len() == eb.len(), "rounded tip edges");
+    for (zr, zb) in er.iter().zip(eb) {
+        for k in 0..zr.c_f.len() {
+            assert!(
+                (zr.c_f[k] / zb.c_f[k] - 1.0).abs() < 1e-12,
+                "edge film factor {} against {} built at 60 degC",
+                zr.c_f[k],
+                zb.c_f[k]
+            );
+        }
+    }
     // the friction's viscosity term follows too
     assert_eq!(
         run.friction_table().eta_term,
         built.friction_table().eta_term
+    );
+}
+
+/// The tip edge wear of a run whose oil temperature changed is that of a run built at the new
+/// temperature (the edge bookings' cached film factors follow the change).
+#[test]
+fn edge_wear_follows_the_oil_temperature() {
+    // 20 °C at 3000 r/min: thick films, the edge contacts in the mixed regime
+    let t1 = C0 + 20.0;
+    let wear = [
+        ("wear.enabled", 1.0),
+        ("wear.acceleration", 1e3),
+        ("input_speed", 3000.0 * std::f64::consts::PI / 30.0),
+    ];
+    let mut run = Simulation::new(small(&wear)).unwrap();
+    run.run_steps(3).unwrap();
+    run.set_tunable("oil_temperature", t1).unwrap();
+    let mut at = [("oil_temperature", t1)].to_vec();
+    at.extend(wear);
+    let mut built = Simulation::new(small(&at)).unwrap();
+    built.run_steps(3).unwrap();
+    let base = Simulation::new(small(&wear)).unwrap();
+    let n = 4 * run.params().steps_per_mesh as u64;
+    let arc = |s: &Simulation| -> Vec<f64> {
+        s.surfaces()
+            .pinion
+            .arc_wear
+            .iter()
+            .chain(&s.surfaces().wheel.arc_wear)
+            .cloned()
+            .collect()
+    };
+    let (a0, b0) = (arc(&run), arc(&built));
+    run.run_steps(n).unwrap();
+    built.run_steps(n).unwrap();
+    let mut base = base;
+    base.run_steps(3 + n).unwrap();
+    let (a, b, c) = (arc(&run), arc(&built), arc(&base));
+    let (mut worst, mut moved, mut total) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 0..a.len() {
+        let (da, db) = (a[k] - a0[k], b[k] - b0[k]);
+        worst = worst.max((da - db).abs());
+        total = total.max(db.abs());
+        moved = moved.max((c[k] - b[k]).abs());
+    }
+    assert!(total > 0.0, "the edge arcs wear");
+    assert!(
+        moved > 1e-3 * total,
+        "20 degC changes the edge wear: {moved:e} of {total:e}"
+    );
+    assert!(
+        worst <= 1e-9 * total,
+        "edge wear {worst:e} off (of {total:e})"
     );
 }
 
