@@ -265,6 +265,24 @@ pub fn phase_bracket(positions: usize, phase: f64) -> (usize, usize, f64, bool) 
     }
 }
 
+/// Load level j of the tables of `params`: P_j = (j+1)/L · load_max_factor · P_nom, P_nom the
+/// static mesh force of `input_torque`.
+fn load_level(params: &Params, geo: &PairGeometry, j: usize) -> f64 {
+    let nl = params.load_levels as usize;
+    let p_max = params.load_max_factor * geo.mesh_force_from_torque(params.input_torque);
+    p_max * (j + 1) as f64 / nl as f64
+}
+
+/// The number of load levels ([`TablePlan::with_levels`]) whose table reads the full table's
+/// values at every force up to `force`: the smallest n with P_(n−2) ≥ force (at least 3, at most
+/// L; L if no level reaches `force`).
+pub fn levels_covering(params: &Params, geo: &PairGeometry, force: f64) -> usize {
+    let nl = params.load_levels as usize;
+    (1..nl)
+        .find(|&j| load_level(params, geo, j) >= force)
+        .map_or(nl, |j| (j + 2).max(3).min(nl))
+}
+
 /// The point-load and length rows at a tabulated position (phase weight t = 0) of
 /// [`MeshTables::point_loads_lengths`]: the load bracket's two rows, the position's length row
 /// and the candidate zone [a, e] that a point's g = g0 + g_phase must lie in.
@@ -377,14 +395,21 @@ impl TablePlan {
     /// Levels: P_j = (j+1)/L · load_max_factor · P_nom, with P_nom the static mesh force of the
     /// parameter `input_torque`.
     pub fn new(params: &Params, geo: &PairGeometry) -> TablePlan {
+        TablePlan::with_levels(params, geo, usize::MAX)
+    }
+
+    /// [`TablePlan::new`] with the lowest `levels` of its L load levels only (at least three, at
+    /// most L): the same levels, each solved as in the full plan (the levels are solved upwards,
+    /// a level's start depends on the levels below it only), so every value of the table is
+    /// that of the full table except the mesh stiffness and mesh error of the top level (a
+    /// one-sided difference instead of the central one). Lookups at forces up to
+    /// [`MeshTables::exact_force_limit`] read the full table's values.
+    pub fn with_levels(params: &Params, geo: &PairGeometry, levels: usize) -> TablePlan {
         let nl = params.load_levels as usize;
-        let p_nom = geo.mesh_force_from_torque(params.input_torque);
-        let p_max = params.load_max_factor * p_nom;
+        let built = levels.max(3).min(nl);
         TablePlan {
             positions: params.mesh_positions as usize,
-            load_levels: (0..nl)
-                .map(|j| p_max * (j + 1) as f64 / nl as f64)
-                .collect(),
+            load_levels: (0..built).map(|j| load_level(params, geo, j)).collect(),
             pairs: geo.pair_slots(),
             slices: params.n_face as usize,
         }
@@ -624,9 +649,34 @@ impl MeshTables {
         model: Arc<LtcaModel>,
         parallel: bool,
     ) -> Result<MeshTables, LtcaError> {
-        let plan = TablePlan::new(params, geo);
+        MeshTables::build_levels(params, geo, surfaces, model, parallel, usize::MAX)
+    }
+
+    /// [`MeshTables::build_with_model`] of the lowest `levels` load levels only
+    /// ([`TablePlan::with_levels`]).
+    pub fn build_levels(
+        params: &Params,
+        geo: &PairGeometry,
+        surfaces: &Surfaces,
+        model: Arc<LtcaModel>,
+        parallel: bool,
+        levels: usize,
+    ) -> Result<MeshTables, LtcaError> {
+        let plan = TablePlan::with_levels(params, geo, levels);
         let ltca = Ltca::with_model(params, geo, surfaces, model)?;
         plan.solve_all(geo, &ltca, parallel)
+    }
+
+    /// The largest force at which these tables, built with the lowest n of the `ladder` load
+    /// levels of their parameters, read what the full tables read: P_(n−2) (the top level's
+    /// stiffness is a one-sided difference); +∞ for the full tables (n = `ladder`).
+    pub fn exact_force_limit(&self, ladder: usize) -> f64 {
+        let n = self.load_levels.len();
+        if n >= ladder || n < 2 {
+            f64::INFINITY
+        } else {
+            self.load_levels[n - 2]
+        }
     }
 
     /// Assemble tables from tabulated values (layout as in the field docs); the contact point

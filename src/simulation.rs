@@ -21,7 +21,7 @@
 
 use crate::drivetrain::{self, Coupling, Flanges, Shafts};
 use crate::dynamics::{self, CoastMesh, Newmark, State, StepInput, Structure};
-use crate::excitation::{MeshTables, phase_fraction};
+use crate::excitation::{self, MeshTables, phase_fraction};
 use crate::friction::{self, FrictionTable};
 use crate::geometry::PairGeometry;
 use crate::ltca::LtcaModel;
@@ -184,25 +184,109 @@ pub struct Simulation {
     /// step path (a diagnostic; false after a restore).
     #[serde(skip)]
     last_update_prepared: bool,
+    /// Some((t, n)): the drive tables hold the lowest n load levels of the tables for |torque| t
+    /// only ([`MeshTables::build_levels`]); they read the full tables' values up to
+    /// [`Simulation::exact_table_force`], and a force beyond it gets more levels before any
+    /// look-up (rig interface). None: the full tables.
+    #[serde(default)]
+    drive_partial: Option<(f64, usize)>,
 }
+
+/// The drive tables of the rig cover this multiple of the largest force they were built or
+/// extended for (static force, dynamic mesh force): the rig's dynamic force stays within ±11 %
+/// of the static one up to 5000 r/min (yuan2025), so the tables hold about half of the levels.
+pub const TABLE_FORCE_MARGIN: f64 = 1.25;
 
 impl Simulation {
     /// Validate the parameters, build geometry, surfaces and LTCA tables, start from static equilibrium.
     pub fn new(params: Params) -> Result<Simulation, SimError> {
+        Simulation::new_for(params, Coupling::Rig)
+    }
+
+    /// [`Simulation::new`] for the interface `coupling`: the rig's drive tables hold the load
+    /// levels up to [`TABLE_FORCE_MARGIN`] × the static force (more on demand), a coupled
+    /// interface's all levels.
+    fn new_for(params: Params, coupling: Coupling) -> Result<Simulation, SimError> {
         params.validate()?;
         let geo = PairGeometry::new(&params)?;
         let surfaces = Surfaces::new(&params, &geo)?;
         // the tables' load range comes from |input_torque| (negative = reversed torque)
         let mut tp = params.clone();
         tp.input_torque = params.input_torque.abs();
+        let levels = if coupling == Coupling::Rig {
+            let p = geo.mesh_force_from_torque(tp.input_torque);
+            excitation::levels_covering(&tp, &geo, TABLE_FORCE_MARGIN * p)
+        } else {
+            usize::MAX
+        };
         let model = Arc::new(LtcaModel::new(&params, &geo));
+        let parallel = params.threads == 1;
         let tables =
-            MeshTables::build_with_model(&tp, &geo, &surfaces, model.clone(), params.threads == 1)
+            MeshTables::build_levels(&tp, &geo, &surfaces, model.clone(), parallel, levels)
                 .map_err(|e| SimError(e.to_string()))?;
+        let partial = partial_of(&tp, tp.input_torque, &tables);
         let mut sim = Simulation::from_parts(params, geo, surfaces, tables)?;
         sim.ltca_model = Some(model);
         sim.tables_torque = Some(tp.input_torque);
+        sim.drive_partial = partial;
         Ok(sim)
+    }
+
+    /// The largest |force| at which the drive tables read the full tables' values (+∞ for the
+    /// full tables; see `drive_partial`).
+    pub fn exact_table_force(&self) -> f64 {
+        match self.drive_partial {
+            Some(_) => self
+                .tables
+                .exact_force_limit(self.params.load_levels as usize),
+            None => f64::INFINITY,
+        }
+    }
+
+    /// The drive tables' load levels: Some((t, n)) for the lowest n levels of the tables for
+    /// |torque| t, None for all (what a restore rebuilds).
+    pub fn drive_partial(&self) -> Option<(f64, usize)> {
+        self.drive_partial
+    }
+
+    /// The load levels a drive table build for |torque| `torque` holds: those covering
+    /// [`TABLE_FORCE_MARGIN`] × the largest of the static and the dynamic mesh force (rig; all
+    /// levels otherwise or for tables that are not partial).
+    fn drive_levels_for(&self, torque: f64) -> usize {
+        if self.coupling != Coupling::Rig || self.drive_partial.is_none() {
+            return usize::MAX;
+        }
+        let mut tp = self.params.clone();
+        tp.input_torque = torque;
+        let f = self.static_force().abs().max(self.state.force.abs());
+        excitation::levels_covering(&tp, &self.geo, TABLE_FORCE_MARGIN * f)
+    }
+
+    /// A force beyond the drive tables' exact range (`exact_table_force`) is about to be looked
+    /// up: rebuild them with the levels that cover it (the same surfaces, torque and model: the
+    /// values read so far stay what they were, bit for bit).
+    #[inline(never)]
+    fn cover_force(&mut self, force: f64) -> Result<(), SimError> {
+        let Some((torque, n)) = self.drive_partial else {
+            return Ok(());
+        };
+        let mut tp = self.params.clone();
+        tp.input_torque = torque;
+        let want = excitation::levels_covering(&tp, &self.geo, TABLE_FORCE_MARGIN * force).max(n);
+        let tables = flank_tables_levels(
+            &self.params,
+            torque,
+            &self.geo,
+            &self.surfaces,
+            &mut self.ltca_model,
+            self.params.threads == 1,
+            want,
+        )
+        .map_err(|e| SimError(format!("LTCA tables for a mesh force of {force:.1} N: {e}")))?;
+        self.drive_partial = partial_of(&tp, torque, &tables);
+        self.tables = Arc::new(tables);
+        self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
+        Ok(())
     }
 
     /// The drive flanks' surface-independent LTCA model (built on first use).
@@ -342,6 +426,7 @@ impl Simulation {
             friction,
             tables_misalignment_input,
             last_update_prepared: false,
+            drive_partial: None,
         };
         sim.update_mesh_damping();
         sim.reset_to_static_equilibrium()?;
@@ -354,7 +439,7 @@ impl Simulation {
     /// interface's pinion (outputs `flange_a.phi/w`) starts at the load flange's rigid kinematics
     /// (`flange_a_phi`/`flange_a_w` are not used there).
     pub fn with_coupling(params: Params, coupling: Coupling) -> Result<Simulation, SimError> {
-        let mut sim = Simulation::new(params)?;
+        let mut sim = Simulation::new_for(params, coupling)?;
         if coupling != Coupling::Rig {
             sim.set_coupling(coupling)?;
         }
@@ -620,9 +705,24 @@ impl Simulation {
     }
     /// Set the input torque [N m] (takes effect from the next step; negative = reversed).
     pub fn set_input_torque(&mut self, t: f64) -> Result<(), ParamError> {
+        let old = self.params.input_torque;
         self.params.set("input_torque", t)?;
+        if let Err(e) = self.cover_static_force() {
+            self.params.input_torque = old;
+            return Err(ParamError::new("input_torque", t, e.0));
+        }
         if t.abs() >= 1e-3 {
             self.design_torque = t.abs();
+        }
+        Ok(())
+    }
+
+    /// The static force of a new input torque within the drive tables' exact range (read by the
+    /// outputs before the next step).
+    fn cover_static_force(&mut self) -> Result<(), SimError> {
+        let p = self.static_force().abs();
+        if self.coupling == Coupling::Rig && p > self.exact_table_force() {
+            self.cover_force(p)?;
         }
         Ok(())
     }
@@ -688,6 +788,12 @@ impl Simulation {
         }
         match name {
             "oil_temperature" => self.oil_temperature_changed(&old),
+            "input_torque" => {
+                if let Err(e) = self.cover_static_force() {
+                    self.params = old;
+                    return Err(ParamError::new(name, v, e.0));
+                }
+            }
             "mesh_misalignment_input" => {
                 if let Some(c) = self.coast.as_mut() {
                     c.params.mesh_misalignment_input = v;
@@ -768,6 +874,7 @@ impl Simulation {
         // all built: commit
         self.surfaces = surfaces;
         self.tables = Arc::new(tables);
+        self.drive_partial = None;
         self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
         if let (Some(c), Some((cs, ct))) = (self.coast.as_mut(), coast) {
             c.surfaces = cs;
@@ -1111,6 +1218,10 @@ impl Simulation {
     #[inline]
     fn step_once(&mut self) -> Result<(), SimError> {
         let p_static = self.static_force();
+        if p_static.abs() > self.exact_table_force() {
+            // (after a torque change) the static force beyond the tables' exact range
+            self.cover_force(p_static.abs())?;
+        }
         if p_static != self.c_mesh_force {
             self.update_mesh_damping();
         }
@@ -1130,6 +1241,10 @@ impl Simulation {
             self.ensure_coast()?;
         }
         let accel = self.params.wear.acceleration;
+        if self.state.force.abs() > self.exact_table_force() {
+            // the dynamic force left the tables' exact range: more levels before its look-ups
+            self.cover_force(self.state.force.abs())?;
+        }
         if wear_on {
             self.tables.point_loads_lengths(
                 phase_new,
@@ -1350,16 +1465,19 @@ impl Simulation {
         self.surfaces.apply_wear();
         self.tables_torque = None;
         let tp = self.design_torque;
-        self.tables = flank_tables(
+        let levels = self.drive_levels_for(tp);
+        let tables = flank_tables_levels(
             &self.params,
             tp,
             &self.geo,
             &self.surfaces,
             &mut self.ltca_model,
             self.params.threads == 1,
+            levels,
         )
-        .map_err(|e| SimError(format!("surface update: {e}")))?
-        .into();
+        .map_err(|e| SimError(format!("surface update: {e}")))?;
+        self.drive_partial = partial_of(&self.params, tp, &tables);
+        self.tables = tables.into();
         self.tables_torque = Some(tp);
         self.finish_surface_update();
         Ok(())
@@ -1393,7 +1511,13 @@ impl Simulation {
                 if lag == 0 {
                     return self.surface_update();
                 }
-                let u = PendingUpdate::new(self.steps + lag, &self.surfaces, self.design_torque);
+                let levels = self.drive_levels_for(self.design_torque);
+                let u = PendingUpdate::new(
+                    self.steps + lag,
+                    &self.surfaces,
+                    self.design_torque,
+                    levels,
+                );
                 self.pending_update = Some(u);
                 self.start_update_build();
                 Ok(())
@@ -1454,6 +1578,7 @@ impl Simulation {
                 self.params.threads == 1,
             )
             .map_err(SimError)?;
+        self.drive_partial = partial_of(&self.params, torque, &prepared.tables);
         self.tables = Arc::new(prepared.tables);
         self.tables_torque = Some(torque);
         match (prepared.wear, prepared.friction) {
@@ -1848,6 +1973,31 @@ fn flank_tables(
     let mut tp = p.clone();
     tp.input_torque = torque;
     MeshTables::build_with_model(&tp, geo, surfaces, model, parallel)
+}
+
+/// [`flank_tables`] of the lowest `levels` load levels ([`MeshTables::build_levels`]).
+fn flank_tables_levels(
+    p: &Params,
+    torque: f64,
+    geo: &PairGeometry,
+    surfaces: &Surfaces,
+    model: &mut Option<Arc<LtcaModel>>,
+    parallel: bool,
+    levels: usize,
+) -> Result<MeshTables, crate::ltca::LtcaError> {
+    let model = model
+        .get_or_insert_with(|| Arc::new(LtcaModel::new(p, geo)))
+        .clone();
+    let mut tp = p.clone();
+    tp.input_torque = torque;
+    MeshTables::build_levels(&tp, geo, surfaces, model, parallel, levels)
+}
+
+/// `Simulation::drive_partial` of drive tables built for |torque| `torque` with parameters
+/// `p`: Some((torque, n)) if they hold fewer than all levels.
+fn partial_of(p: &Params, torque: f64, tables: &MeshTables) -> Option<(f64, usize)> {
+    let n = tables.load_levels.len();
+    (n < p.load_levels as usize).then_some((torque, n))
 }
 
 /// Coast mesh term at drive phase φ and load level p (> 0) of the coast flanks, if they exist

@@ -47,6 +47,10 @@ pub struct PendingUpdate {
     pub wheel_arc_wear: Vec<f64>,
     /// |input_torque| the tables are built for (the design torque at that step).
     pub design_torque: f64,
+    /// The lowest load levels the tables hold (`MeshTables::build_levels`; 0: all, as in states
+    /// of earlier versions).
+    #[serde(default)]
+    pub levels: usize,
     #[serde(skip)]
     job: Option<Job>,
 }
@@ -335,7 +339,13 @@ pub fn quota(positions: usize, done: u64, lag: u64) -> usize {
 impl PendingUpdate {
     /// An update applying after step `apply_at` with the current live wear of `surfaces` as the
     /// new applied wear, tables for `design_torque`. Starts no worker (see [`PendingUpdate::start`]).
-    pub fn new(apply_at: u64, surfaces: &Surfaces, design_torque: f64) -> PendingUpdate {
+    /// `levels`: the lowest load levels the tables hold (`usize::MAX`: all).
+    pub fn new(
+        apply_at: u64,
+        surfaces: &Surfaces,
+        design_torque: f64,
+        levels: usize,
+    ) -> PendingUpdate {
         PendingUpdate {
             apply_at,
             pinion_wear: surfaces.pinion.wear.clone(),
@@ -343,7 +353,17 @@ impl PendingUpdate {
             pinion_arc_wear: surfaces.pinion.arc_wear.clone(),
             wheel_arc_wear: surfaces.wheel.arc_wear.clone(),
             design_torque,
+            levels: if levels == usize::MAX { 0 } else { levels },
             job: None,
+        }
+    }
+
+    /// The load levels of the tables (`usize::MAX`: all).
+    fn level_count(&self) -> usize {
+        if self.levels == 0 {
+            usize::MAX
+        } else {
+            self.levels
         }
     }
 
@@ -375,7 +395,7 @@ impl PendingUpdate {
             return;
         }
         let tp = self.table_params(params);
-        let plan = TablePlan::new(&tp, geo);
+        let plan = TablePlan::with_levels(&tp, geo, self.level_count());
         let n = plan.positions;
         let build = Arc::new(Build {
             plan,
@@ -460,9 +480,9 @@ impl PendingUpdate {
             return Ok(p);
         }
         let s = with_applied(surfaces, &self);
-        let tables =
-            MeshTables::build_with_model(&self.table_params(params), geo, &s, model, parallel)
-                .map_err(|e| format!("surface update: {e}"))?;
+        let tp = self.table_params(params);
+        let tables = MeshTables::build_levels(&tp, geo, &s, model, parallel, self.level_count())
+            .map_err(|e| format!("surface update: {e}"))?;
         Ok(Prepared {
             tables,
             wear: None,

@@ -175,3 +175,104 @@ fn extrapolated_level_starts_give_the_cold_solution() {
         "a load differs from the cold solve by {worst_load:e} of the mean"
     );
 }
+
+/// Tables of the lowest n of the L load levels read what the full tables read at every force up
+/// to their exact limit P_(n−2): the same levels, te, loads, lengths, levers, wheel levers and
+/// stresses, the same stiffness and mesh error below the top level, and the same excitation,
+/// point loads and lengths, static te, wheel lever and friction at any phase and force up to
+/// the limit (the lookups a simulation makes); a force above it is covered by more levels.
+#[test]
+fn lowest_levels_read_what_the_full_tables_read() {
+    use gearwear::excitation::levels_covering;
+    use gearwear::friction::FrictionTable;
+    let m = Model::new(with(
+        preset("yuan2025"),
+        &[
+            ("n_profile", 8.0),
+            ("n_face", 6.0),
+            ("mesh_positions", 12.0),
+            ("load_levels", 10.0),
+        ],
+    ));
+    let model = Arc::new(LtcaModel::new(&m.p, &m.geo));
+    let full = MeshTables::build_with_model(&m.p, &m.geo, &m.surf, model.clone(), true).unwrap();
+    let nl = full.load_levels.len();
+    let p_nom = m.nominal_force();
+    assert_eq!(nl, 10);
+    // P_j = (j + 1)·0.3·P_nom: 1.2 P_nom is level 3, so 5 levels cover it
+    assert_eq!(levels_covering(&m.p, &m.geo, 1.2 * p_nom), 5);
+    assert_eq!(levels_covering(&m.p, &m.geo, 0.1 * p_nom), 3);
+    assert_eq!(levels_covering(&m.p, &m.geo, 10.0 * p_nom), nl);
+    let ff = FrictionTable::build(&m.p, &m.geo, &full);
+    let pm = full.pairs * full.slices;
+    for n in [3, 5, nl] {
+        let t = MeshTables::build_levels(&m.p, &m.geo, &m.surf, model.clone(), false, n).unwrap();
+        assert_eq!(t.load_levels[..], full.load_levels[..n]);
+        let limit = t.exact_force_limit(nl);
+        if n == nl {
+            assert!(limit.is_infinite() && t == full);
+            continue;
+        }
+        assert_eq!(limit, full.load_levels[n - 2]);
+        assert!(levels_covering(&m.p, &m.geo, limit) <= n);
+        for i in 0..t.positions {
+            let (a, b) = (i * n, i * nl);
+            assert_eq!(t.te[a..a + n], full.te[b..b + n]);
+            assert_eq!(t.stress_max[a..a + n], full.stress_max[b..b + n]);
+            assert_eq!(t.wheel_lever[a..a + n], full.wheel_lever[b..b + n]);
+            assert_eq!(t.stiffness[a..a + n - 1], full.stiffness[b..b + n - 1]);
+            assert_eq!(t.mesh_error[a..a + n - 1], full.mesh_error[b..b + n - 1]);
+            assert_eq!(
+                t.loads[a * pm..(a + n) * pm],
+                full.loads[b * pm..(b + n) * pm]
+            );
+        }
+        assert_eq!(t.lengths, full.lengths);
+        assert_eq!(t.levers, full.levers);
+        let ft = FrictionTable::build(&m.p, &m.geo, &t);
+        let (mut l1, mut b1) = (vec![0.0; pm + 1], vec![0.0; pm + 1]);
+        let (mut l2, mut b2) = (vec![0.0; pm + 1], vec![0.0; pm + 1]);
+        let mut compared = 0;
+        for k in 0..97 {
+            let phase = k as f64 / 97.0 + if k % 4 == 0 { 0.0 } else { 0.003 };
+            for force in [0.05, 0.4, 0.77, 1.0].map(|x| x * limit) {
+                let same = |x: f64, y: f64| x.to_bits() == y.to_bits();
+                assert!(same(
+                    t.excitation(phase, force).0,
+                    full.excitation(phase, force).0
+                ));
+                assert!(same(
+                    t.excitation(phase, force).1,
+                    full.excitation(phase, force).1
+                ));
+                assert!(same(
+                    t.static_te(phase, force),
+                    full.static_te(phase, force)
+                ));
+                assert!(same(
+                    t.wheel_lever_at(phase, force),
+                    full.wheel_lever_at(phase, force)
+                ));
+                assert!(same(
+                    t.stress_max_at(phase, force),
+                    full.stress_max_at(phase, force)
+                ));
+                assert!(same(
+                    ft.wheel_torque(phase, force, 100.0),
+                    ff.wheel_torque(phase, force, 100.0)
+                ));
+                t.point_loads_lengths(phase, force, &mut l1, &mut b1);
+                full.point_loads_lengths(phase, force, &mut l2, &mut b2);
+                assert_eq!((&l1, &b1), (&l2, &b2), "phase {phase}, force {force}");
+                compared += 1;
+            }
+        }
+        assert_eq!(compared, 4 * 97);
+        // beyond the limit the top level's one-sided stiffness is read: not the full table's
+        let above = 0.5 * (limit + t.load_levels[n - 1]);
+        assert!((0..t.positions).any(|i| {
+            let ph = i as f64 / t.positions as f64;
+            t.excitation(ph, above) != full.excitation(ph, above)
+        }));
+    }
+}

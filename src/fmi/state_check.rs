@@ -203,8 +203,17 @@ fn check_tables(v: &Value, path: &str, p: &Params, geo: &PairGeometry) -> Result
             ));
         }
     }
-    let nl = p.load_levels as usize;
-    len_is(v, path, "load_levels", nl)?;
+    // the lowest levels only, or all (`Simulation::drive_partial`)
+    let nl = t.load_levels.len();
+    let all = p.load_levels as usize;
+    if !(all.min(3)..=all).contains(&nl) {
+        return Err(err(
+            &format!("{path}.load_levels"),
+            format!(
+                "has {nl} entries: the parameters give {all} (or the lowest 3 or more of them)"
+            ),
+        ));
+    }
     if !t.load_levels.windows(2).all(|w| w[0] < w[1])
         || t.load_levels.first().is_none_or(|&x| x <= 0.0)
     {
@@ -418,6 +427,7 @@ fn build_tables(p: &Params, t: f64, geo: &PairGeometry, s: &Surfaces) -> Result<
 /// positions solved with rayon (`threads` = 1), else on the calling thread. The JSON gets an
 /// empty placeholder table (the caller installs the rebuilt tables after deserializing, see
 /// [`RebuiltTables`]; no round trip of the tables through JSON).
+#[allow(clippy::too_many_arguments)]
 fn expand_tables(
     v: &mut Value,
     path: &str,
@@ -425,6 +435,7 @@ fn expand_tables(
     geo: &PairGeometry,
     s: &Surfaces,
     model: Option<Arc<LtcaModel>>,
+    levels: usize,
 ) -> Result<Option<Rebuilt>, String> {
     let Some(t) = v.get(REBUILD) else {
         return Ok(None);
@@ -441,7 +452,7 @@ fn expand_tables(
     tp.input_torque = t;
     // the same tables bit for bit with a shared model ([`LtcaModel`] is surface-independent)
     let model = model.unwrap_or_else(|| Arc::new(LtcaModel::new(&tp, geo)));
-    let tables = MeshTables::build_with_model(&tp, geo, s, model.clone(), p.threads == 1)
+    let tables = MeshTables::build_levels(&tp, geo, s, model.clone(), p.threads == 1, levels)
         .map_err(|e| format!("cannot rebuild the LTCA tables of the FMU state: {e}"))?;
     *v = to_json(&MeshTables::default());
     Ok(Some(Rebuilt {
@@ -646,6 +657,7 @@ fn check_sim(s: &mut Value, models: &Models) -> Result<RebuiltTables, String> {
             &geo,
             &cstored,
             reuse(&models.coast, &cp),
+            usize::MAX,
         )?;
         let cpairs = if rebuilt.coast.is_some() {
             geo.pair_slots()
@@ -667,6 +679,7 @@ fn check_sim(s: &mut Value, models: &Models) -> Result<RebuiltTables, String> {
         };
         s["coast"] = coast;
     }
+    let (partial_torque, levels) = drive_levels(s, &sp)?;
     rebuilt.drive = expand_tables(
         &mut s["tables"],
         "state.sim.tables",
@@ -674,12 +687,56 @@ fn check_sim(s: &mut Value, models: &Models) -> Result<RebuiltTables, String> {
         &geo,
         &stored,
         reuse(&models.drive, &sp),
+        levels,
     )?;
+    if let Some(r) = &rebuilt.drive
+        && levels != usize::MAX
+        && r.torque.to_bits() != partial_torque.to_bits()
+    {
+        return Err(err(
+            "state.sim.drive_partial",
+            format!(
+                "torque {partial_torque} differs from the tables' {REBUILD} = {}",
+                r.torque
+            ),
+        ));
+    }
     s["friction"] = match &rebuilt.drive {
         Some(r) => friction_table(&r.tables, &sp, &geo),
         None => friction_of(&s["tables"], &sp, &geo)?,
     };
     Ok(rebuilt)
+}
+
+/// The load levels the drive tables of a simulation's JSON hold (`Simulation::drive_partial`:
+/// null or absent for all; [torque, n] with 3 ≤ n < L, torque the one the compact state
+/// rebuilds them for, checked against it after the rebuild): (torque, n), (NaN, usize::MAX) for all.
+fn drive_levels(s: &Value, p: &Params) -> Result<(f64, usize), String> {
+    let v = &s["drive_partial"];
+    if v.is_null() {
+        return Ok((f64::NAN, usize::MAX));
+    }
+    let path = "state.sim.drive_partial";
+    let pair = v.as_array().filter(|a| a.len() == 2);
+    let (t, n) = match pair {
+        Some(a) => (a[0].as_f64(), a[1].as_u64()),
+        None => (None, None),
+    };
+    let nl = p.load_levels as usize;
+    let (Some(t), Some(n)) = (t, n) else {
+        return Err(err(path, "must be null or [torque, levels]"));
+    };
+    let n = n as usize;
+    if !(3..nl).contains(&n) {
+        return Err(err(
+            path,
+            format!("= {n} levels: must be in [3, {}]", nl - 1),
+        ));
+    }
+    if !(t > 0.0 && t.is_finite()) {
+        return Err(err(path, format!("torque {t}: must be positive")));
+    }
+    Ok((t, n))
 }
 
 /// The friction-loss table of validated LTCA tables: derived state, always rebuilt (the same

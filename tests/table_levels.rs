@@ -1,0 +1,167 @@
+//! The rig's drive tables hold only the lowest load levels that cover 1.25 × the forces looked up
+//! (`Simulation::drive_partial`, `MeshTables::build_levels`); a force beyond their exact range
+//! gets more levels before it is looked up. The claim checked here follows from that definition:
+//! a simulation runs bit for bit as one with the full tables, through surface updates (on the
+//! step path and lagged), a torque step that needs more levels, and a state restore.
+use gearwear::excitation::MeshTables;
+use gearwear::fmi::*;
+use gearwear::geometry::PairGeometry;
+use gearwear::surface::{Gear, Surfaces};
+use gearwear::{Params, Simulation};
+
+mod common;
+
+fn params(lag: u32) -> Params {
+    let mut p = Params::preset("yuan2025").unwrap();
+    for (n, v) in [
+        ("mesh_positions", 48.0),
+        ("load_levels", 12.0),
+        ("n_profile", 20.0),
+        ("n_face", 12.0),
+        ("wear.enabled", 1.0),
+        ("wear.acceleration", 4e5),
+        ("wear.update_lag", lag as f64),
+    ] {
+        p.set(n, v).unwrap();
+    }
+    p
+}
+
+/// The same simulation with all the tables' load levels: built from its parts (tables of
+/// `MeshTables::build`), which keeps the full tables through its surface updates.
+fn with_full_tables(p: &Params) -> Simulation {
+    let geo = PairGeometry::new(p).unwrap();
+    let s = Surfaces::new(p, &geo).unwrap();
+    let t = MeshTables::build(p, &geo, &s).unwrap();
+    Simulation::from_parts(p.clone(), geo, s, t).unwrap()
+}
+
+/// Every bit of the outputs and of the wear and stress maps.
+fn fingerprint(sim: &Simulation) -> Vec<u64> {
+    let o = serde_json::to_value(sim.outputs()).unwrap();
+    let mut v: Vec<u64> = o
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|x| x.as_f64().unwrap().to_bits())
+        .collect();
+    for g in [Gear::Pinion, Gear::Wheel] {
+        for m in [
+            sim.wear_depth(g),
+            sim.contact_stress(g),
+            sim.arc_wear_depth(g),
+            sim.arc_contact_stress(g),
+        ] {
+            v.extend(m.iter().map(|x| x.to_bits()));
+        }
+    }
+    v
+}
+
+#[test]
+fn lowest_levels_run_as_the_full_tables() {
+    for lag in [0, 2] {
+        let p = params(lag);
+        let mut part = Simulation::new(p.clone()).unwrap();
+        let mut full = with_full_tables(&p);
+        let (_, n0) = part
+            .drive_partial()
+            .expect("the rig holds the lowest levels");
+        assert!(n0 < 12, "{n0} of 12 levels");
+        assert!(full.drive_partial().is_none());
+        let torque = p.input_torque;
+        for k in 0..400 {
+            if k == 200 {
+                // 1.6 × the torque: the static force leaves the tables' exact range
+                part.set_input_torque(1.6 * torque).unwrap();
+                full.set_input_torque(1.6 * torque).unwrap();
+                assert!(part.drive_partial().is_none_or(|(_, n)| n > n0));
+            }
+            part.advance(1e-3).unwrap();
+            full.advance(1e-3).unwrap();
+            assert!(
+                fingerprint(&part) == fingerprint(&full),
+                "lag {lag}: step {k} differs"
+            );
+        }
+        assert!(
+            part.surface_updates() >= 3,
+            "{} updates",
+            part.surface_updates()
+        );
+        assert_eq!(part.surface_updates(), full.surface_updates());
+        println!(
+            "lag {lag}: {} surface updates, levels {n0} -> {:?} of 12",
+            part.surface_updates(),
+            part.drive_partial().map(|x| x.1)
+        );
+    }
+}
+
+/// A state saved with partial tables (the default rig FMU's) restores them (the same levels)
+/// and continues bit for bit.
+#[test]
+fn partial_tables_restore_bit_identically() {
+    let msgs = common::log::Msgs::default();
+    unsafe {
+        let inst = common::fmi3::instantiate(&msgs);
+        assert_eq!(
+            fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(inst), OK);
+        let step = |k: usize| {
+            let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
+            fmi3DoStep(
+                inst,
+                k as f64 * 1e-3,
+                1e-3,
+                true,
+                &mut a,
+                &mut b,
+                &mut c,
+                &mut last,
+            )
+        };
+        for k in 0..20 {
+            assert_eq!(step(k), OK);
+        }
+        let mut s: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(inst, &mut s), OK);
+        let mut size = 0;
+        assert_eq!(fmi3SerializedFMUStateSize(inst, s, &mut size), OK);
+        let mut buf = vec![0u8; size];
+        assert_eq!(fmi3SerializeFMUState(inst, s, buf.as_mut_ptr(), size), OK);
+        let read = |inst| {
+            let t = gearwear::fmi::variables::VarTable::new();
+            ["mesh_force", "transmission_error", "contact_stress_max"]
+                .map(|n| {
+                    let vr = t.vr(n);
+                    let mut v = 0.0;
+                    assert_eq!(fmi3GetFloat64(inst, &vr, 1, &mut v, 1), OK);
+                    v.to_bits()
+                })
+                .to_vec()
+        };
+        let mut after = Vec::new();
+        for k in 20..60 {
+            assert_eq!(step(k), OK);
+            after.push(read(inst));
+        }
+        let mut r: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(inst, buf.as_ptr(), buf.len(), &mut r),
+            OK,
+            "{}",
+            common::fmi3::last_error(&msgs)
+        );
+        assert_eq!(fmi3SetFMUState(inst, r), OK);
+        for (i, k) in (20..60).enumerate() {
+            assert_eq!(step(k), OK);
+            assert_eq!(read(inst), after[i], "step {k} after the restore");
+        }
+        assert_eq!(fmi3FreeFMUState(inst, &mut s), OK);
+        assert_eq!(fmi3FreeFMUState(inst, &mut r), OK);
+        fmi3FreeInstance(inst);
+    }
+}
