@@ -1581,6 +1581,10 @@ impl Simulation {
         self.drive_partial = partial_of(&self.params, torque, &prepared.tables);
         self.tables = Arc::new(prepared.tables);
         self.tables_torque = Some(torque);
+        // the levels were chosen at the step that started the build: the forces of this step
+        // may need more (read below by the mesh damping and the point loads)
+        let f = self.static_force().abs().max(self.state.force.abs());
+        let covered = f <= self.exact_table_force();
         match (prepared.wear, prepared.friction) {
             // built off the step path from the same parameters and surfaces
             (Some(w), Some(f)) => {
@@ -1593,6 +1597,9 @@ impl Simulation {
                 self.wear.rebuild(&self.params, &self.geo, &self.surfaces);
                 self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
             }
+        }
+        if !covered {
+            self.cover_force(f)?;
         }
         self.finish_loads_and_count();
         Ok(())

@@ -76,6 +76,12 @@ fn lowest_levels_run_as_the_full_tables() {
                 part.set_input_torque(1.6 * torque).unwrap();
                 full.set_input_torque(1.6 * torque).unwrap();
                 assert!(part.drive_partial().is_none_or(|(_, n)| n > n0));
+            } else if k > 200 && k % 23 == 0 {
+                // torque changes during lags too: an update's levels, chosen when its build
+                // started, may not cover the force at the step it applies
+                let x = [1.0, 1.4, 1.9, 1.2][(k / 23) % 4] * torque;
+                part.set_input_torque(x).unwrap();
+                full.set_input_torque(x).unwrap();
             }
             part.advance(1e-3).unwrap();
             full.advance(1e-3).unwrap();
@@ -164,4 +170,37 @@ fn partial_tables_restore_bit_identically() {
         assert_eq!(fmi3FreeFMUState(inst, &mut r), OK);
         fmi3FreeInstance(inst);
     }
+}
+
+/// A torque step during a lag: the update's tables hold the levels chosen when its build
+/// started, which do not cover the new static force at the step that applies them; the tables
+/// get more levels in that step, before its point loads and mesh damping read them.
+#[test]
+fn an_update_applied_after_a_torque_step_gets_the_levels_it_needs() {
+    let p = params(8);
+    let mut part = Simulation::new(p.clone()).unwrap();
+    let mut full = with_full_tables(&p);
+    let torque = p.input_torque;
+    let mut raised = 0;
+    let mut x = torque;
+    for k in 0..3000 {
+        part.run_steps(1).unwrap();
+        full.run_steps(1).unwrap();
+        if part.surface_update_pending() && x == torque {
+            // a build has started: raise the torque while it is in flight
+            x = 1.8 * torque;
+            raised += 1;
+            part.set_input_torque(x).unwrap();
+            full.set_input_torque(x).unwrap();
+        } else if !part.surface_update_pending() && x != torque {
+            x = torque;
+            part.set_input_torque(x).unwrap();
+            full.set_input_torque(x).unwrap();
+        }
+        assert!(fingerprint(&part) == fingerprint(&full), "step {k} differs");
+    }
+    assert!(
+        raised >= 2,
+        "{raised} updates with a torque step in their lag"
+    );
 }
