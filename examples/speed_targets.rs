@@ -102,31 +102,14 @@ fn state(count: usize) {
             OK
         );
         assert_eq!(fmi3ExitInitializationMode(inst), OK);
-        let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
         for k in 0..100 {
-            let r = fmi3DoStep(
-                inst,
-                k as f64 * 1e-3,
-                1e-3,
-                true,
-                &mut a,
-                &mut b,
-                &mut c,
-                &mut last,
-            );
-            assert_eq!(r, OK);
+            assert_eq!(common::fmi3::do_step(inst, k as f64 * 1e-3, 1e-3), OK);
         }
         let (mut ser, mut de) = (Vec::new(), Vec::new());
         let mut buf = Vec::new();
         for _ in 0..count {
             let t = Instant::now();
-            let mut s: fmi3FMUState = null_mut();
-            assert_eq!(fmi3GetFMUState(inst, &mut s), OK);
-            let mut size = 0usize;
-            assert_eq!(fmi3SerializedFMUStateSize(inst, s, &mut size), OK);
-            buf = vec![0u8; size];
-            assert_eq!(fmi3SerializeFMUState(inst, s, buf.as_mut_ptr(), size), OK);
-            assert_eq!(fmi3FreeFMUState(inst, &mut s), OK);
+            buf = common::fmi3::serialize_state(inst);
             ser.push(t.elapsed().as_secs_f64() * 1e3);
             let t = Instant::now();
             let mut s: fmi3FMUState = null_mut();

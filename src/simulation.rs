@@ -273,20 +273,31 @@ impl Simulation {
         let mut tp = self.params.clone();
         tp.input_torque = torque;
         let want = excitation::levels_covering(&tp, &self.geo, TABLE_FORCE_MARGIN * force).max(n);
-        let tables = flank_tables_levels(
+        let tables = self
+            .drive_tables(torque, want)
+            .map_err(|e| SimError(format!("LTCA tables for a mesh force of {force:.1} N: {e}")))?;
+        self.drive_partial = partial_of(&tp, torque, &tables);
+        self.tables = Arc::new(tables);
+        self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
+        Ok(())
+    }
+
+    /// The drive tables of the current surfaces for |torque| `torque`, the lowest `levels` load
+    /// levels ([`MeshTables::build_levels`]), with the simulation's LTCA model.
+    fn drive_tables(
+        &mut self,
+        torque: f64,
+        levels: usize,
+    ) -> Result<MeshTables, crate::ltca::LtcaError> {
+        flank_tables(
             &self.params,
             torque,
             &self.geo,
             &self.surfaces,
             &mut self.ltca_model,
             self.params.threads == 1,
-            want,
+            levels,
         )
-        .map_err(|e| SimError(format!("LTCA tables for a mesh force of {force:.1} N: {e}")))?;
-        self.drive_partial = partial_of(&tp, torque, &tables);
-        self.tables = Arc::new(tables);
-        self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
-        Ok(())
     }
 
     /// The drive flanks' surface-independent LTCA model (built on first use).
@@ -580,6 +591,7 @@ impl Simulation {
             &surfaces,
             &mut model,
             self.params.threads == 1,
+            usize::MAX,
         )
         .map_err(|e| SimError(format!("coast flank LTCA: {e}")))?;
         let wear = WearModel::new(&cp, &self.geo, &surfaces);
@@ -1370,6 +1382,7 @@ impl Simulation {
                 &c.surfaces,
                 &mut c.model,
                 self.params.threads == 1,
+                usize::MAX,
             )
             .map_err(|e| SimError(format!("coast surface update: {e}")))?;
             c.tables_torque = Some(tp);
@@ -1466,16 +1479,9 @@ impl Simulation {
         self.tables_torque = None;
         let tp = self.design_torque;
         let levels = self.drive_levels_for(tp);
-        let tables = flank_tables_levels(
-            &self.params,
-            tp,
-            &self.geo,
-            &self.surfaces,
-            &mut self.ltca_model,
-            self.params.threads == 1,
-            levels,
-        )
-        .map_err(|e| SimError(format!("surface update: {e}")))?;
+        let tables = self
+            .drive_tables(tp, levels)
+            .map_err(|e| SimError(format!("surface update: {e}")))?;
         self.drive_partial = partial_of(&self.params, tp, &tables);
         self.tables = tables.into();
         self.tables_torque = Some(tp);
@@ -1964,26 +1970,11 @@ impl Simulation {
 }
 
 /// The LTCA tables of a flank (drive or coast) with parameters `p` at |torque| `torque` on
-/// `surfaces`, with the flank's surface-independent model (`model`, built from `p` on first
-/// use); `parallel`: positions solved with rayon (`threads` = 1).
+/// `surfaces`, the lowest `levels` load levels ([`MeshTables::build_levels`]; `usize::MAX`: all),
+/// with the flank's surface-independent model (`model`, built from `p` on first use);
+/// `parallel`: positions solved with rayon (`threads` = 1).
+#[allow(clippy::too_many_arguments)]
 fn flank_tables(
-    p: &Params,
-    torque: f64,
-    geo: &PairGeometry,
-    surfaces: &Surfaces,
-    model: &mut Option<Arc<LtcaModel>>,
-    parallel: bool,
-) -> Result<MeshTables, crate::ltca::LtcaError> {
-    let model = model
-        .get_or_insert_with(|| Arc::new(LtcaModel::new(p, geo)))
-        .clone();
-    let mut tp = p.clone();
-    tp.input_torque = torque;
-    MeshTables::build_with_model(&tp, geo, surfaces, model, parallel)
-}
-
-/// [`flank_tables`] of the lowest `levels` load levels ([`MeshTables::build_levels`]).
-fn flank_tables_levels(
     p: &Params,
     torque: f64,
     geo: &PairGeometry,

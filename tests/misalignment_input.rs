@@ -188,13 +188,7 @@ fn fmu_inputs_and_state_restore_after_a_resolve() {
         assert_eq!(set(inst, "mesh_misalignment_input", 1.0), ERROR);
         assert!(last_error(&msgs).contains("mesh_misalignment_input"));
         // serialize, restore into a fresh instance, continue both
-        let mut s: fmi3FMUState = null_mut();
-        assert_eq!(fmi3GetFMUState(inst, &mut s), OK);
-        let mut size = 0usize;
-        assert_eq!(fmi3SerializedFMUStateSize(inst, s, &mut size), OK);
-        let mut buf = vec![0u8; size];
-        assert_eq!(fmi3SerializeFMUState(inst, s, buf.as_mut_ptr(), size), OK);
-        assert_eq!(fmi3FreeFMUState(inst, &mut s), OK);
+        let buf = common::fmi3::serialize_state(inst);
         let msgs2 = Msgs::default();
         let other = instantiate(&msgs2);
         assert_eq!(

@@ -181,16 +181,7 @@ proptest! {
 const HEAD: usize = 16 + 32;
 
 fn serialize(inst: fmi3Instance) -> Vec<u8> {
-    unsafe {
-        let mut s: fmi3FMUState = null_mut();
-        assert_eq!(fmi3GetFMUState(inst, &mut s), OK);
-        let mut size = 0usize;
-        assert_eq!(fmi3SerializedFMUStateSize(inst, s, &mut size), OK);
-        let mut buf = vec![0u8; size];
-        assert_eq!(fmi3SerializeFMUState(inst, s, buf.as_mut_ptr(), size), OK);
-        assert_eq!(fmi3FreeFMUState(inst, &mut s), OK);
-        buf
-    }
+    unsafe { common::fmi3::serialize_state(inst) }
 }
 
 fn inflate(buf: &[u8]) -> Value {

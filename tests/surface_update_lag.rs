@@ -14,6 +14,8 @@
 use gearwear::friction::FrictionTable;
 use gearwear::surface::Gear;
 use gearwear::{Params, Simulation};
+mod common;
+use common::fingerprint;
 
 /// A small, fast configuration with frequent surface updates (the rig pin's discretisation).
 fn params(lag: u32, threads: u32) -> Params {
@@ -30,29 +32,6 @@ fn params(lag: u32, threads: u32) -> Params {
         p.set(n, v).unwrap();
     }
     p
-}
-
-/// Every bit of the outputs and of the wear, stress, sliding and coefficient maps.
-fn fingerprint(sim: &Simulation) -> Vec<u64> {
-    let o = sim.outputs();
-    let mut v: Vec<u64> = serde_json::to_value(&o)
-        .unwrap()
-        .as_object()
-        .unwrap()
-        .values()
-        .map(|x| x.as_f64().unwrap().to_bits())
-        .collect();
-    for g in [Gear::Pinion, Gear::Wheel] {
-        for m in [
-            sim.wear_depth(g),
-            sim.contact_stress(g),
-            sim.sliding_distance(g),
-            sim.wear_coefficient(g),
-        ] {
-            v.extend(m.iter().map(|x| x.to_bits()));
-        }
-    }
-    v
 }
 
 /// 1 ms communication steps; the fingerprint after each.

@@ -6,10 +6,11 @@
 use gearwear::excitation::MeshTables;
 use gearwear::fmi::*;
 use gearwear::geometry::PairGeometry;
-use gearwear::surface::{Gear, Surfaces};
+use gearwear::surface::Surfaces;
 use gearwear::{Params, Simulation};
 
 mod common;
+use common::fingerprint;
 
 fn params(lag: u32) -> Params {
     let mut p = Params::preset("yuan2025").unwrap();
@@ -34,28 +35,6 @@ fn with_full_tables(p: &Params) -> Simulation {
     let s = Surfaces::new(p, &geo).unwrap();
     let t = MeshTables::build(p, &geo, &s).unwrap();
     Simulation::from_parts(p.clone(), geo, s, t).unwrap()
-}
-
-/// Every bit of the outputs and of the wear and stress maps.
-fn fingerprint(sim: &Simulation) -> Vec<u64> {
-    let o = serde_json::to_value(sim.outputs()).unwrap();
-    let mut v: Vec<u64> = o
-        .as_object()
-        .unwrap()
-        .values()
-        .map(|x| x.as_f64().unwrap().to_bits())
-        .collect();
-    for g in [Gear::Pinion, Gear::Wheel] {
-        for m in [
-            sim.wear_depth(g),
-            sim.contact_stress(g),
-            sim.arc_wear_depth(g),
-            sim.arc_contact_stress(g),
-        ] {
-            v.extend(m.iter().map(|x| x.to_bits()));
-        }
-    }
-    v
 }
 
 #[test]
@@ -116,28 +95,11 @@ fn partial_tables_restore_bit_identically() {
             OK
         );
         assert_eq!(fmi3ExitInitializationMode(inst), OK);
-        let step = |k: usize| {
-            let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
-            fmi3DoStep(
-                inst,
-                k as f64 * 1e-3,
-                1e-3,
-                true,
-                &mut a,
-                &mut b,
-                &mut c,
-                &mut last,
-            )
-        };
+        let step = |k: usize| common::fmi3::do_step(inst, k as f64 * 1e-3, 1e-3);
         for k in 0..20 {
             assert_eq!(step(k), OK);
         }
-        let mut s: fmi3FMUState = std::ptr::null_mut();
-        assert_eq!(fmi3GetFMUState(inst, &mut s), OK);
-        let mut size = 0;
-        assert_eq!(fmi3SerializedFMUStateSize(inst, s, &mut size), OK);
-        let mut buf = vec![0u8; size];
-        assert_eq!(fmi3SerializeFMUState(inst, s, buf.as_mut_ptr(), size), OK);
+        let buf = common::fmi3::serialize_state(inst);
         let read = |inst| {
             let t = gearwear::fmi::variables::VarTable::new();
             ["mesh_force", "transmission_error", "contact_stress_max"]
@@ -166,7 +128,6 @@ fn partial_tables_restore_bit_identically() {
             assert_eq!(step(k), OK);
             assert_eq!(read(inst), after[i], "step {k} after the restore");
         }
-        assert_eq!(fmi3FreeFMUState(inst, &mut s), OK);
         assert_eq!(fmi3FreeFMUState(inst, &mut r), OK);
         fmi3FreeInstance(inst);
     }

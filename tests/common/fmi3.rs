@@ -1,7 +1,11 @@
 //! An FMI 3 instance of the default preset with a recording logger, for the C-API tests.
 use super::log::{Msgs, record};
 use gearwear::Params;
-use gearwear::fmi::{ERROR, fmi3Instance, fmi3InstantiateCoSimulation, instantiation_token};
+use gearwear::fmi::{
+    ERROR, OK, fmi3DoStep, fmi3FMUState, fmi3FreeFMUState, fmi3GetFMUState, fmi3Instance,
+    fmi3InstantiateCoSimulation, fmi3SerializeFMUState, fmi3SerializedFMUStateSize,
+    instantiation_token,
+};
 use std::ffi::{CString, c_char, c_int, c_void};
 use std::ptr::null;
 
@@ -44,4 +48,31 @@ pub fn last_error(msgs: &Msgs) -> String {
         .find(|m| m.0 >= ERROR)
         .map(|m| m.2.clone())
         .unwrap_or_default()
+}
+
+/// The instance's current state serialized (`fmi3GetFMUState` + `fmi3SerializeFMUState`; the
+/// state is freed again).
+///
+/// # Safety
+/// `inst` must be a live instance.
+pub unsafe fn serialize_state(inst: fmi3Instance) -> Vec<u8> {
+    unsafe {
+        let mut s: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(inst, &mut s), OK);
+        let mut size = 0usize;
+        assert_eq!(fmi3SerializedFMUStateSize(inst, s, &mut size), OK);
+        let mut buf = vec![0u8; size];
+        assert_eq!(fmi3SerializeFMUState(inst, s, buf.as_mut_ptr(), size), OK);
+        assert_eq!(fmi3FreeFMUState(inst, &mut s), OK);
+        buf
+    }
+}
+
+/// `fmi3DoStep` from `t` by `h` (no early return requested), its status.
+///
+/// # Safety
+/// `inst` must be a live instance.
+pub unsafe fn do_step(inst: fmi3Instance, t: f64, h: f64) -> c_int {
+    let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
+    unsafe { fmi3DoStep(inst, t, h, true, &mut a, &mut b, &mut c, &mut last) }
 }
