@@ -10,7 +10,11 @@
 //!   size, the time of `fmi3GetFMUState` + `fmi3SerializeFMUState` and of `fmi3DeserializeFMUState`
 //!   (validation + table rebuild, rayon), COUNT times each (median).
 //!
-//! Run: `cargo run --release --example speed_targets -- [table [COUNT]] [steps [STEPS [ACCEL [LAGS...]]]] [state [COUNT]]`
+//! - `forces`: the rig's dynamic mesh force against its static one (min and max of the ratio
+//!   over 20,000 internal steps after the start from static equilibrium) at RPM... r/min, and the
+//!   load levels its tables hold (`Simulation::drive_partial`).
+//!
+//! Run: `cargo run --release --example speed_targets -- [table [COUNT]] [steps [STEPS [ACCEL [LAGS...]]]] [state [COUNT]] [forces [RPM...]]`
 //! (no arguments: `table 5 steps 2000 1e5 0 16 64 state 5`). One core for the table: `RAYON_NUM_THREADS=1`
 //! is not needed (the build runs on the calling thread).
 use gearwear::{
@@ -131,6 +135,26 @@ fn state(count: usize) {
     }
 }
 
+fn forces(rpms: &[f64]) {
+    for &rpm in rpms {
+        let mut p = Params::preset("yuan2025").unwrap();
+        p.set("input_speed", rpm * std::f64::consts::PI / 30.0)
+            .unwrap();
+        let mut sim = Simulation::new(p).unwrap();
+        let ps = sim.static_force();
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for _ in 0..20000 {
+            sim.run_steps(1).unwrap();
+            let f = sim.outputs().mesh_force / ps;
+            (lo, hi) = (lo.min(f), hi.max(f));
+        }
+        println!(
+            "{rpm} r/min: dynamic / static mesh force {lo:.3} .. {hi:.3}; load levels held {:?}",
+            sim.drive_partial().map(|x| x.1)
+        );
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.is_empty() {
@@ -165,8 +189,20 @@ fn main() {
                 let count = count_after(&args, &mut i);
                 state(count);
             }
+            "forces" => {
+                let rpms: Vec<f64> = args[i + 1..]
+                    .iter()
+                    .map_while(|a| a.parse::<f64>().ok())
+                    .collect();
+                i += 1 + rpms.len();
+                forces(if rpms.is_empty() {
+                    &[500.0, 1000.0, 1837.0, 3000.0, 3674.0, 5000.0]
+                } else {
+                    &rpms
+                });
+            }
             a => panic!(
-                "unknown argument {a} (table [COUNT] | steps [STEPS [ACCEL [LAGS...]]] | state [COUNT])"
+                "unknown argument {a} (table [COUNT] | steps [STEPS [ACCEL [LAGS...]]] | state [COUNT] | forces [RPM...])"
             ),
         }
     }

@@ -194,7 +194,8 @@ pub struct Simulation {
 
 /// The drive tables of the rig cover this multiple of the largest force they were built or
 /// extended for (static force, dynamic mesh force): the rig's dynamic force stays within ±11 %
-/// of the static one up to 5000 r/min (yuan2025), so the tables hold about half of the levels.
+/// of the static one up to 5000 r/min (yuan2025, `examples/speed_targets forces`), so the tables
+/// hold about half of the levels.
 pub const TABLE_FORCE_MARGIN: f64 = 1.25;
 
 impl Simulation {
