@@ -121,6 +121,11 @@ pub struct WearModel {
     /// restore).
     #[serde(skip)]
     twin_plan: TwinPlanCache,
+    /// The contact stress constants of every step index's contact points
+    /// ([`WearModel::stress_max`]; derived from the zones and the applied wear, which change only
+    /// with a new model: built on first use).
+    #[serde(skip)]
+    stress_plan: StressPlanCache,
 }
 
 /// Crossings of a pinion and a wheel node by one point at one moment (the same `old`, `new` and
@@ -294,6 +299,38 @@ impl TwinPlan {
                 .push([t0, plan.twins.len() as u32, s0, plan.singles.len() as u32]);
         }
         plan
+    }
+}
+
+/// What the contact stress of a point is at a step index ([`StressPlan`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum StressKind {
+    /// Outside the flanks' radii (no contact stress).
+    None,
+    /// On a tip edge zone: σ = c_p·√w.
+    Edge,
+    /// On the line of action: Hertz on the normal radius r_n.
+    Flank,
+}
+
+/// The load-independent part of [`WearModel::stress_max`] for every step index s of the mesh
+/// period and contact point (pair slot p, slice k; index (s·pairs + p)·nf + k): the kind and its
+/// constant (c_p of the edge zone, or r_n), computed with the expressions of
+/// [`WearModel::stress_max_with`].
+#[derive(Debug)]
+struct StressPlan {
+    pairs: usize,
+    kind: Vec<StressKind>,
+    value: Vec<f64>,
+}
+
+/// The cached [`StressPlan`] (derived data: any two compare equal).
+#[derive(Clone, Debug, Default)]
+struct StressPlanCache(std::sync::OnceLock<Arc<StressPlan>>);
+
+impl PartialEq for StressPlanCache {
+    fn eq(&self, _: &StressPlanCache) -> bool {
+        true
     }
 }
 
@@ -669,6 +706,7 @@ impl WearModel {
             powers: PowersCache(None),
             edge_plan: EdgePlanCache(None),
             twin_plan: TwinPlanCache(None),
+            stress_plan: StressPlanCache::default(),
             edges: [1usize, 0]
                 .into_iter()
                 .filter_map(|g| EdgeZone::new(p, geo, s, g))
@@ -1217,9 +1255,73 @@ impl WearModel {
         loads: &[f64],
         lengths: &[f64],
     ) -> f64 {
-        self.stress_max_with(p, geo, s, pairs, loads, lengths, |pp, k| {
-            self.position(step_in_mesh, pp, k)
-        })
+        let plan = self
+            .stress_plan
+            .0
+            .get_or_init(|| Arc::new(self.stress_plan_of(geo, s, pairs)));
+        let nf = self.g0.len();
+        let m = pairs * nf;
+        if plan.pairs != pairs || step_in_mesh >= self.steps_per_mesh || loads.len() < m {
+            return self.stress_max_with(p, geo, s, pairs, loads, lengths, |pp, k| {
+                self.position(step_in_mesh, pp, k)
+            });
+        }
+        // the same values in the same order as `stress_max_with`, its geometry from the plan
+        let e_star = crate::contact::contact_modulus(p.young_modulus, p.poisson_ratio);
+        let r = step_in_mesh * m..(step_in_mesh + 1) * m;
+        let (kind, value) = (&plan.kind[r.clone()], &plan.value[r]);
+        let mut smax: f64 = 0.0;
+        for (idx, (&kd, &v)) in kind.iter().zip(value).enumerate() {
+            let f = loads[idx];
+            if !(f > 0.0) || kd == StressKind::None {
+                continue;
+            }
+            let len = lengths[idx];
+            if !(len > 0.0) {
+                continue;
+            }
+            let w = tri::line_load(f, len, geo.base_helix_angle);
+            smax = smax.max(if kd == StressKind::Edge {
+                v * w.sqrt()
+            } else {
+                crate::contact::max_pressure(w, v, e_star)
+            });
+        }
+        smax
+    }
+
+    /// The [`StressPlan`] of this model's step indices on the surfaces `s` (their applied wear).
+    fn stress_plan_of(&self, geo: &PairGeometry, s: &Surfaces, pairs: usize) -> StressPlan {
+        let nf = self.g0.len();
+        let l = geo.line_of_action_length;
+        let n = self.steps_per_mesh * pairs * nf;
+        let (mut kind, mut value) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for step in 0..self.steps_per_mesh {
+            for pp in 0..pairs {
+                for k in 0..nf {
+                    let g = self.position(step, pp, k);
+                    if let Some(z) = self.edges.iter().find(|z| {
+                        let (lo, hi) = z.range();
+                        !(g < lo || g > hi)
+                    }) {
+                        // `EdgeZone::stress_at`: c_p·√w
+                        kind.push(StressKind::Edge);
+                        value.push(z.constants_at(g, k, true).c_p);
+                        continue;
+                    }
+                    let r1 = g - s.pinion.applied_wear_at(g, k);
+                    let r2 = (l - g) - s.wheel.applied_wear_at(l - g, k);
+                    if !(r1 > 0.0 && r2 > 0.0) {
+                        kind.push(StressKind::None);
+                        value.push(0.0);
+                        continue;
+                    }
+                    kind.push(StressKind::Flank);
+                    value.push(crate::contact::equivalent_radius(r1, r2) / self.cos_bb);
+                }
+            }
+        }
+        StressPlan { pairs, kind, value }
     }
 
     /// [`WearModel::stress_max`] at a mesh phase φ ∈ [0, 1) (position g = g0 + (φ + p)·p_bt).
@@ -1869,6 +1971,56 @@ mod tests {
     /// A whole rig step from the plans ([`WearModel::accumulate_step`]: twin plan and edge plan)
     /// books what the schedule booked crossing by crossing plus the direct edge evaluation, bit
     /// for bit, in every regime of the film (speeds from 1 to 1e7 rad/s).
+    /// The contact stress maximum from the stress plan is the direct evaluation's bit for bit, at
+    /// every step index, on worn surfaces (applied wear) and with tip edge contacts.
+    #[test]
+    fn stress_plan_gives_the_direct_stress_maximum() {
+        let p = Params::preset("yuan2025").unwrap();
+        let geo = PairGeometry::new(&p).unwrap();
+        let mut surfaces = Surfaces::new(&p, &geo).unwrap();
+        let mut x = 0.377f64;
+        let mut rand = move || {
+            x = (x * 997.0 + 0.4321).fract();
+            x
+        };
+        for g in [&mut surfaces.pinion, &mut surfaces.wheel] {
+            for w in g.wear_applied.iter_mut() {
+                *w = 20e-6 * rand();
+            }
+        }
+        let model = WearModel::new(&p, &geo, &surfaces);
+        assert!(!model.edges.is_empty());
+        let pairs = geo.pair_slots();
+        let m = pairs * model.g0.len();
+        let (mut edge, mut flank) = (0, 0);
+        for step in 0..model.steps_per_mesh {
+            for _ in 0..3 {
+                let loads: Vec<f64> = (0..=m)
+                    .map(|_| if rand() < 0.3 { 0.0 } else { 3e3 * rand() })
+                    .collect();
+                let lengths: Vec<f64> = (0..=m)
+                    .map(|_| if rand() < 0.05 { 0.0 } else { 3e-3 * rand() })
+                    .collect();
+                let got = model.stress_max(&p, &geo, &surfaces, step, pairs, &loads, &lengths);
+                let want =
+                    model.stress_max_with(&p, &geo, &surfaces, pairs, &loads, &lengths, |pp, k| {
+                        model.position(step, pp, k)
+                    });
+                assert_eq!(got.to_bits(), want.to_bits(), "step {step}");
+                assert!(got > 0.0);
+            }
+            let plan = model.stress_plan.0.get().unwrap();
+            for kd in &plan.kind[step * m..(step + 1) * m] {
+                edge += (*kd == StressKind::Edge) as usize;
+                flank += (*kd == StressKind::Flank) as usize;
+            }
+        }
+        assert!(
+            edge > 0 && flank > 0,
+            "{edge} edge and {flank} flank points"
+        );
+    }
+
     /// The twin plan carries its nodes' constants, also after a new oil temperature rescaled
     /// the film factors ([`WearModel::scale_film`]).
     #[test]
