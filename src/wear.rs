@@ -207,34 +207,26 @@ impl TwinPlan {
             nodes.extend(cs.iter().map(|c| (c.gear, c.node)));
             nodes.sort_unstable();
             let unique = nodes.windows(2).all(|w| w[0] != w[1]);
-            wheel.clear();
-            wheel.extend(
-                cs.iter()
-                    .enumerate()
-                    .filter(|(_, c)| c.gear == 1)
-                    .map(|(i, c)| {
-                        let (a, b, f) = key(c);
-                        (a, b, f, i)
-                    }),
-            );
-            wheel.sort_unstable();
+            // one gear's crossings of the step by key, with their index in it
+            let by_key =
+                |gear: u8, out: &mut Vec<(u32, u32, u64, usize)>| {
+                    out.clear();
+                    out.extend(cs.iter().enumerate().filter(|(_, c)| c.gear == gear).map(
+                        |(i, c)| {
+                            let (a, b, f) = key(c);
+                            (a, b, f, i)
+                        },
+                    ));
+                    out.sort_unstable();
+                };
+            by_key(1, &mut wheel);
+            by_key(0, &mut pinion);
             // a point crosses a node once: keys repeat within a gear only if two nodes share a
             // position (then nothing is paired)
             let keys_unique = |v: &[(u32, u32, u64, usize)]| {
                 v.windows(2)
                     .all(|w| (w[0].0, w[0].1, w[0].2) != (w[1].0, w[1].1, w[1].2))
             };
-            pinion.clear();
-            pinion.extend(
-                cs.iter()
-                    .enumerate()
-                    .filter(|(_, c)| c.gear == 0)
-                    .map(|(i, c)| {
-                        let (a, b, f) = key(c);
-                        (a, b, f, i)
-                    }),
-            );
-            pinion.sort_unstable();
             let wheel_keys_unique = keys_unique(&wheel) && keys_unique(&pinion);
             let mut twins = Vec::new();
             if unique && wheel_keys_unique {

@@ -299,8 +299,7 @@ impl EdgeZone {
         let (w_own, w_mate) = (st.weights[self.gear], st.weights[1 - self.gear]);
         let mut reached = false;
         let mut crossings = 0u64;
-        let nsub = ((hi - lo) / SUB_STEP).ceil().max(1.0) as usize;
-        let h = (hi - lo) / nsub as f64;
+        let h = sub_step_length(lo, hi);
         // load, line load at g (None without load)
         let line_load = |g: f64| {
             let frac = ((g - ga) / (gb - ga)).clamp(0.0, 1.0);
@@ -312,36 +311,23 @@ impl EdgeZone {
                 None
             }
         };
-        for q in 0..nsub {
-            let (x0, x1) = (lo + q as f64 * h, lo + (q + 1) as f64 * h);
-            let (gs, ge) = if forward { (x0, x1) } else { (x1, x0) };
+        for (gs, ge) in sub_steps(lo, hi, forward) {
             let (rs, ss) = self.position_at(gs);
             let (re, se) = self.position_at(ge);
-            // mating flank nodes crossed between ρ_m(gs) and ρ_m(ge) (u_s < j ≤ u_e or u_e ≤ j < u_s)
             let (us, ue) = ((rs - roll0) * inv_droll, (re - roll0) * inv_droll);
-            if ue != us {
-                let (a, b) = if ue > us {
-                    ((us.floor() + 1.0).max(0.0), ue.floor().min(np as f64 - 1.0))
-                } else {
-                    (ue.ceil().max(0.0), (us.ceil() - 1.0).min(np as f64 - 1.0))
-                };
-                let mut j = a;
-                while j <= b {
-                    let gc = gs + (ge - gs) * ((j - us) / (ue - us));
-                    if let Some(w) = line_load(gc) {
-                        let c = self.constants_at(gc, m.slice, false);
-                        let ps = edge_passage(&c, w, st.omega07, st.k0);
-                        let idx = j as usize * nf + m.slice;
-                        mate.wear[idx] += ps.depth * w_mate;
-                        reached |= mate.wear[idx] - mate.wear_applied[idx] >= st.threshold;
-                        mate_nodes.stress[idx] = ps.stress;
-                        mate_nodes.sliding[idx] = ps.sliding;
-                        mate_nodes.coefficient[idx] = ps.coefficient;
-                        crossings += 1;
-                    }
-                    j += 1.0;
+            mate_crossings(gs, ge, us, ue, np, |j, gc| {
+                if let Some(w) = line_load(gc) {
+                    let c = self.constants_at(gc, m.slice, false);
+                    let ps = edge_passage(&c, w, st.omega07, st.k0);
+                    let idx = j * nf + m.slice;
+                    mate.wear[idx] += ps.depth * w_mate;
+                    reached |= mate.wear[idx] - mate.wear_applied[idx] >= st.threshold;
+                    mate_nodes.stress[idx] = ps.stress;
+                    mate_nodes.sliding[idx] = ps.sliding;
+                    mate_nodes.coefficient[idx] = ps.coefficient;
+                    crossings += 1;
                 }
-            }
+            });
             // arc nodes: the contact moves over the arc far slower than its width (its whole
             // travel, tens of µm, is below the Hertz width 2a), so a node is not passed once by
             // the whole width as on the involutes: it wears while it lies inside the contact,
@@ -466,8 +452,7 @@ impl EdgeZone {
         let roll0 = mate.roll[0];
         let inv_droll = (np - 1) as f64 / (mate.roll[np - 1] - roll0);
         let (arc_on, _, _) = self.arc_of(own);
-        let nsub = ((hi - lo) / SUB_STEP).ceil().max(1.0) as usize;
-        let h = (hi - lo) / nsub as f64;
+        let h = sub_step_length(lo, hi);
         let frac_at = |g: f64| ((g - ga) / (gb - ga)).clamp(0.0, 1.0);
         let event = |frac: f64, c: &EdgeConstants, x: f64, sm: f64, idx: u32| EdgeEvent {
             frac,
@@ -479,27 +464,15 @@ impl EdgeZone {
             sm,
             idx,
         };
-        for q in 0..nsub {
-            let (x0, x1) = (lo + q as f64 * h, lo + (q + 1) as f64 * h);
-            let (gs, ge) = if forward { (x0, x1) } else { (x1, x0) };
+        for (gs, ge) in sub_steps(lo, hi, forward) {
             let (rs, ss) = self.position_at(gs);
             let (re, se) = self.position_at(ge);
             let (us, ue) = ((rs - roll0) * inv_droll, (re - roll0) * inv_droll);
-            if ue != us {
-                let (a, b) = if ue > us {
-                    ((us.floor() + 1.0).max(0.0), ue.floor().min(np as f64 - 1.0))
-                } else {
-                    (ue.ceil().max(0.0), (us.ceil() - 1.0).min(np as f64 - 1.0))
-                };
-                let mut j = a;
-                while j <= b {
-                    let gc = gs + (ge - gs) * ((j - us) / (ue - us));
-                    let c = self.constants_at(gc, slice, false);
-                    let idx = (j as usize * nf + slice) as u32;
-                    out.push(event(frac_at(gc), &c, c.slide, 0.0, idx));
-                    j += 1.0;
-                }
-            }
+            mate_crossings(gs, ge, us, ue, np, |j, gc| {
+                let c = self.constants_at(gc, slice, false);
+                let idx = (j * nf + slice) as u32;
+                out.push(event(frac_at(gc), &c, c.slide, 0.0, idx));
+            });
             if !arc_on {
                 continue;
             }
@@ -612,6 +585,43 @@ impl EdgeZone {
             crossings += (j1 - j0 + 1) as u64;
         }
         (reached, crossings)
+    }
+}
+
+/// The sub-steps of a motion over [lo, hi] of the LoA, [`SUB_STEP`] long at most, in the order of
+/// motion (`forward`: from lo to hi): (g at the start, g at the end) of each.
+fn sub_steps(lo: f64, hi: f64, forward: bool) -> impl Iterator<Item = (f64, f64)> {
+    let nsub = ((hi - lo) / SUB_STEP).ceil().max(1.0) as usize;
+    let h = (hi - lo) / nsub as f64;
+    (0..nsub).map(move |q| {
+        let (x0, x1) = (lo + q as f64 * h, lo + (q + 1) as f64 * h);
+        if forward { (x0, x1) } else { (x1, x0) }
+    })
+}
+
+/// The length of each of [`sub_steps`]`(lo, hi, …)`.
+fn sub_step_length(lo: f64, hi: f64) -> f64 {
+    let nsub = ((hi - lo) / SUB_STEP).ceil().max(1.0) as usize;
+    (hi - lo) / nsub as f64
+}
+
+/// The mating flank's profile nodes j (of `np`) a contact crosses in a sub-step from g_s to g_e,
+/// where it moves from node coordinate u_s to u_e (u_s < j ≤ u_e, or u_e ≤ j < u_s backwards),
+/// in ascending j: `f(j, g)` with g where it crosses node j (linear in the sub-step).
+#[inline(always)]
+fn mate_crossings(gs: f64, ge: f64, us: f64, ue: f64, np: usize, mut f: impl FnMut(usize, f64)) {
+    if ue == us {
+        return;
+    }
+    let (a, b) = if ue > us {
+        ((us.floor() + 1.0).max(0.0), ue.floor().min(np as f64 - 1.0))
+    } else {
+        (ue.ceil().max(0.0), (us.ceil() - 1.0).min(np as f64 - 1.0))
+    };
+    let mut j = a;
+    while j <= b {
+        f(j as usize, gs + (ge - gs) * ((j - us) / (ue - us)));
+        j += 1.0;
     }
 }
 
