@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HelicalGearWear" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" instantiationToken="{d54a207c-03c5-d623-60d7-e463eec400b0}" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="HelicalGearWear" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" instantiationToken="{daf7ba4a-024f-023d-7180-f7ba7020fb21}" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="HelicalGearWear" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" canBeInstantiatedOnlyOncePerProcess="false" hasEventMode="false" providesIntermediateUpdate="false" canReturnEarlyAfterIntermediateUpdate="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -163,6 +163,7 @@
     <Float64 name="mesh_misalignment_input" valueReference="104" description="run-time (load-dependent) mesh misalignment added to mesh_misalignment; the LTCA is solved again when the total changes by more than mesh_misalignment_tolerance" causality="input" variability="continuous" unit="m" displayUnit="um" min="-0.0005" max="0.0005" start="0"/>
     <Float64 name="mesh_misalignment_tolerance" valueReference="105" description="change of mesh_misalignment + mesh_misalignment_input that makes the LTCA tables be solved again" causality="parameter" variability="fixed" unit="m" displayUnit="um" min="1e-9" max="0.0001" start="5e-7"/>
     <Float64 name="lubricant.pressure_viscosity_exponent" valueReference="106" description="exponent t of alpha(T) = alpha_ref (eta(T)/eta_ref)^t (Gold et al. 2001, mineral oils: 0.1348)" causality="parameter" variability="fixed" min="0" max="0.5" start="0.1348"/>
+    <Int32 name="wear.sample_interval" valueReference="107" description="mesh cycles per booked mesh cycle m: the wear of every m-th mesh cycle is booked with weight m (1 = every cycle, the paper&apos;s method; &gt; 1 = faster, a sampling of the mesh cycles whose error docs/surface_updates.md measures)" causality="parameter" variability="fixed" min="1" max="1000" start="1"/>
     <Float64 name="mesh_force" valueReference="1001" description="dynamic mesh force along the line of action" causality="output" variability="continuous" unit="N"/>
     <Float64 name="transmission_error" valueReference="1002" description="dynamic transmission error along the line of action" causality="output" variability="continuous" unit="m" displayUnit="um"/>
     <Float64 name="static_transmission_error" valueReference="1003" description="loaded static transmission error (LTCA) at the current mesh position" causality="output" variability="continuous" unit="m" displayUnit="um"/>

@@ -10,11 +10,15 @@
 //!   size, the time of `fmi3GetFMUState` + `fmi3SerializeFMUState` and of `fmi3DeserializeFMUState`
 //!   (validation + table rebuild, rayon), COUNT times each (median).
 //!
+//! - `fmi`: the FMI 3 C API in this process, as an importer's loop drives it: STEPS doSteps of
+//!   1 ms at wear acceleration ACCEL with `wear.sample_interval` M (`wear.update_lag` 1000,
+//!   `threads` 0), each followed by a get of every scalar output and one of `surface_updates`:
+//!   µs per step (mean). Under callgrind, `--toggle-collect=*fmi_loop*` counts the loop alone.
 //! - `forces`: the rig's dynamic mesh force against its static one (min and max of the ratio
 //!   over 20,000 internal steps after the start from static equilibrium) at RPM... r/min, and the
 //!   load levels its tables hold (`Simulation::drive_partial`).
 //!
-//! Run: `cargo run --release --example speed_targets -- [table [COUNT]] [steps [STEPS [ACCEL [LAGS...]]]] [state [COUNT]] [forces [RPM...]]`
+//! Run: `cargo run --release --example speed_targets -- [table [COUNT]] [steps [STEPS [ACCEL [LAGS...]]]] [state [COUNT]] [fmi [STEPS [ACCEL [M]]]] [forces [RPM...]]`
 //! (no arguments: `table 5 steps 2000 1e5 0 16 64 state 5`). One core for the table: `RAYON_NUM_THREADS=1`
 //! is not needed (the build runs on the calling thread).
 use gearwear::{
@@ -155,6 +159,71 @@ fn forces(rpms: &[f64]) {
     }
 }
 
+/// The importer's loop of `fmi` (not inlined: callgrind's toggle).
+#[inline(never)]
+unsafe fn fmi_loop(inst: gearwear::fmi::fmi3Instance, n: usize, outs: &[u32], watched: u32) {
+    use gearwear::fmi::*;
+    let mut v = vec![0.0; outs.len()];
+    let mut u = 0.0;
+    for k in 0..n {
+        unsafe {
+            assert_eq!(common::fmi3::do_step(inst, k as f64 * 1e-3, 1e-3), OK);
+            assert_eq!(
+                fmi3GetFloat64(inst, outs.as_ptr(), outs.len(), v.as_mut_ptr(), v.len()),
+                OK
+            );
+            assert_eq!(fmi3GetFloat64(inst, &watched, 1, &mut u, 1), OK);
+        }
+        std::hint::black_box((&v, u));
+    }
+}
+
+fn fmi(n: usize, accel: f64, sample_interval: f64) {
+    use gearwear::fmi::variables::{Causality, Dims, VarTable};
+    use gearwear::fmi::*;
+    let t = VarTable::new();
+    let outs: Vec<u32> = t
+        .variables()
+        .iter()
+        .filter(|v| v.causality == Causality::Output && matches!(v.dims, Dims::Scalar))
+        .map(|v| v.vr)
+        .collect();
+    let msgs = common::log::Msgs::default();
+    unsafe {
+        let inst = common::fmi3::instantiate(&msgs);
+        assert!(!inst.is_null());
+        let reals = [
+            (t.vr("input_speed"), 1000.0 * std::f64::consts::PI / 30.0),
+            (t.vr("wear.acceleration"), accel),
+        ];
+        for (vr, x) in reals {
+            assert_eq!(fmi3SetFloat64(inst, &vr, 1, &x, 1), OK);
+        }
+        let ints = [
+            ("wear.enabled", 1),
+            ("wear.update_lag", 1000),
+            ("threads", 0),
+            ("wear.sample_interval", sample_interval as i32),
+        ];
+        for (name, x) in ints {
+            assert_eq!(fmi3SetInt32(inst, &t.vr(name), 1, &x, 1), OK);
+        }
+        assert_eq!(
+            fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(inst), OK);
+        let tm = Instant::now();
+        fmi_loop(inst, n, &outs, t.vr("surface_updates"));
+        let us = tm.elapsed().as_secs_f64() * 1e6 / n as f64;
+        fmi3FreeInstance(inst);
+        println!(
+            "FMI loop x {n} (1 ms doStep + {} scalar outputs), wear acceleration {accel:e}, wear.sample_interval {sample_interval}: {us:.1} us per step",
+            outs.len()
+        );
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.is_empty() {
@@ -189,6 +258,18 @@ fn main() {
                 let count = count_after(&args, &mut i);
                 state(count);
             }
+            "fmi" => {
+                let nums: Vec<f64> = args[i + 1..]
+                    .iter()
+                    .map_while(|a| a.parse::<f64>().ok())
+                    .collect();
+                i += 1 + nums.len();
+                fmi(
+                    nums.first().map_or(2000, |&x| x as usize),
+                    nums.get(1).copied().unwrap_or(1e4),
+                    nums.get(2).copied().unwrap_or(1.0),
+                );
+            }
             "forces" => {
                 let rpms: Vec<f64> = args[i + 1..]
                     .iter()
@@ -202,7 +283,7 @@ fn main() {
                 });
             }
             a => panic!(
-                "unknown argument {a} (table [COUNT] | steps [STEPS [ACCEL [LAGS...]]] | state [COUNT] | forces [RPM...])"
+                "unknown argument {a} (table [COUNT] | steps [STEPS [ACCEL [LAGS...]]] | state [COUNT] | fmi [STEPS [ACCEL [M]]] | forces [RPM...])"
             ),
         }
     }

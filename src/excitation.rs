@@ -17,7 +17,7 @@ use crate::ltca::{Ltca, LtcaError, LtcaModel};
 use crate::params::Params;
 use crate::surface::Surfaces;
 use serde::{Deserialize, Serialize};
-use std::sync::Arc;
+use std::sync::{Arc, Weak};
 
 /// LTCA results tabulated over one mesh cycle.
 #[derive(Clone, Debug, Default, Serialize, Deserialize, PartialEq)]
@@ -249,6 +249,55 @@ pub fn phase_fraction(x: f64) -> f64 {
     }
     let r = x - x.floor();
     if r == 0.0 { 0.0f64.copysign(x) } else { r }
+}
+
+/// The rig's excitation at its step phases φ = s/spm for one static force, filled on first use:
+/// (k_m, e_m) of [`MeshTables::excitation`] and κ of [`MeshTables::wheel_lever_at`], the same calls
+/// with the same arguments, so the same values. Keyed on the tables (held weakly, so that no new
+/// table set can take a live key's address), the force and spm; NaN marks an entry not yet
+/// evaluated.
+#[derive(Clone, Debug, Default)]
+pub struct StepExcitation {
+    tables: Weak<MeshTables>,
+    force: f64,
+    /// Per step index: k_m, e_m, κ.
+    values: Vec<[f64; 3]>,
+}
+
+impl StepExcitation {
+    fn entry(&mut self, tables: &Arc<MeshTables>, s: usize, spm: usize, force: f64) -> &mut [f64; 3] {
+        if !std::ptr::eq(self.tables.as_ptr(), Arc::as_ptr(tables))
+            || self.force.to_bits() != force.to_bits()
+            || self.values.len() != spm
+        {
+            self.tables = Arc::downgrade(tables);
+            self.force = force;
+            self.values.clear();
+            self.values.resize(spm, [f64::NAN; 3]);
+        }
+        &mut self.values[s]
+    }
+
+    /// (k_m, e_m) at φ = s/spm for the static force `force`: `tables.excitation(s/spm, force)`.
+    #[inline]
+    pub fn excitation(&mut self, tables: &Arc<MeshTables>, s: usize, spm: usize, force: f64) -> (f64, f64) {
+        let e = self.entry(tables, s, spm, force);
+        if e[0].is_nan() || e[1].is_nan() {
+            let (k, m) = tables.excitation(s as f64 / spm as f64, force);
+            (e[0], e[1]) = (k, m);
+        }
+        (e[0], e[1])
+    }
+
+    /// κ at φ = s/spm for the static force `force`: `tables.wheel_lever_at(s/spm, force)`.
+    #[inline]
+    pub fn wheel_lever(&mut self, tables: &Arc<MeshTables>, s: usize, spm: usize, force: f64) -> f64 {
+        let e = self.entry(tables, s, spm, force);
+        if e[2].is_nan() {
+            e[2] = tables.wheel_lever_at(s as f64 / spm as f64, force);
+        }
+        e[2]
+    }
 }
 
 /// Index and weight of the phase bracket: value = v[i]·(1−t) + v[next]·t; `wrap` is true when

@@ -178,6 +178,15 @@ pub struct WearParams {
     /// built on the step path). See docs/surface_updates.md.
     #[serde(default)]
     pub update_lag: u32,
+    /// Mesh cycles per booked mesh cycle m: the wear of every m-th mesh cycle is booked with
+    /// weight m, the cycles between are not booked (1 = every cycle, the paper's method). See
+    /// docs/surface_updates.md, "Wear sampling".
+    #[serde(default = "default_sample_interval")]
+    pub sample_interval: u32,
+}
+
+fn default_sample_interval() -> u32 {
+    1
 }
 
 fn default_threads() -> u32 {
@@ -1218,7 +1227,22 @@ pub fn params_table() -> impl Iterator<Item = &'static ParamSpec> {
         .chain(COUPLING_PARAMS.iter())
         .chain(LEVEL_PARAMS.iter())
         .chain(LOSS_PARAMS.iter())
+        .chain(SAMPLING_PARAMS.iter())
 }
+
+/// Wear sampling, appended after the older rows so that their FMU value references stay.
+const SAMPLING_PARAMS: [ParamSpec; 1] = [p!(
+    "wear.sample_interval",
+    "",
+    "",
+    Integer,
+    Fixed,
+    1.0,
+    1000.0,
+    false,
+    "mesh cycles per booked mesh cycle m: the wear of every m-th mesh cycle is booked with weight m (1 = every cycle, the paper's method; > 1 = faster, a sampling of the mesh cycles whose error docs/surface_updates.md measures)",
+    |p| p.wear.sample_interval
+)];
 
 /// Level of the tooth compliance (FE calibration factors and ISO 6336-1's C_M), appended after
 /// the older rows so that their FMU value references stay.
@@ -1796,6 +1820,8 @@ impl Params {
                 enabled: 0,
                 // not in the presets: today's update on the step path unless set
                 update_lag: 0,
+                // not in the presets: every mesh cycle booked unless set
+                sample_interval: default_sample_interval(),
             },
             n_profile: 0,
             n_face: 0,

@@ -21,7 +21,7 @@
 
 use crate::drivetrain::{self, Coupling, Flanges, Shafts};
 use crate::dynamics::{self, CoastMesh, Newmark, State, StepInput, Structure};
-use crate::excitation::{self, MeshTables, phase_fraction};
+use crate::excitation::{self, MeshTables, StepExcitation, phase_fraction};
 use crate::friction::{self, FrictionTable};
 use crate::geometry::PairGeometry;
 use crate::ltca::LtcaModel;
@@ -190,6 +190,9 @@ pub struct Simulation {
     /// look-up (rig interface). None: the full tables.
     #[serde(default)]
     drive_partial: Option<(f64, usize)>,
+    /// The rig's (k_m, e_m, κ) per step index at the static force (derived data, refilled on use).
+    #[serde(skip)]
+    step_excitation: StepExcitation,
 }
 
 /// The drive tables of the rig cover this multiple of the largest force they were built or
@@ -438,6 +441,7 @@ impl Simulation {
             friction,
             tables_misalignment_input,
             last_update_prepared: false,
+            step_excitation: StepExcitation::default(),
             drive_partial: None,
         };
         sim.update_mesh_damping();
@@ -965,13 +969,20 @@ impl Simulation {
             self.newmark = Newmark::new(&self.structure, h);
         }
         let n = n as u64;
+        // the input torque holds through the call: its static force once, not per step
+        let (p_static, cos_bb) = (self.static_force(), self.geo.base_helix_angle.cos());
         for i in 0..n {
-            if let Err(e) = self.step_once() {
+            if let Err(e) = self.step_once(p_static, cos_bb) {
                 // keep time consistent with the steps actually taken
                 self.time += (i + 1) as f64 * h - self.pending;
                 self.pending = 0.0;
                 return Err(e);
             }
+        }
+        if self.params.wear.enabled == 1 && !self.loads_valid {
+            // the last step was not booked (wear sampling): the loads the outputs read
+            self.refresh_loads();
+            self.refresh_coast_loads();
         }
         self.pending = (total - n as f64 * h).max(0.0);
         self.time += dt;
@@ -1170,8 +1181,9 @@ impl Simulation {
         if self.newmark.dt != h {
             self.newmark = Newmark::new(&self.structure, h);
         }
+        let (p_static, cos_bb) = (self.static_force(), self.geo.base_helix_angle.cos());
         for i in 0..n {
-            if let Err(e) = self.step_once() {
+            if let Err(e) = self.step_once(p_static, cos_bb) {
                 self.time += (i + 1) as f64 * h;
                 return Err(e);
             }
@@ -1186,6 +1198,8 @@ impl Simulation {
     /// flank leaves contact.
     #[inline]
     #[allow(clippy::too_many_arguments)]
+    /// `kappa`: the wheel lever κ at (`phase`, `p`) when `state.flank` = 1 (unused otherwise).
+    #[allow(clippy::too_many_arguments)]
     fn integrate_mesh(
         &mut self,
         k_m: f64,
@@ -1194,22 +1208,24 @@ impl Simulation {
         t_g: f64,
         phase: f64,
         p: f64,
+        kappa: impl FnOnce(&mut Self) -> f64,
+        cos_bb: f64,
         wear_on: bool,
     ) {
         // wheel tip edge contacts on the pinion flank act on the wheel with the lever h₂ ≠ r_b2:
         // the wheel's mesh torque is r_b2·cos β_b·κ·F (`MeshTables::wheel_lever`). Simplification:
         // the part (κ − 1) enters as a wheel torque from the mesh force of the previous step (the
         // mesh projection vector of the Newmark step keeps r_b2).
-        let kappa = if self.state.flank == 1 {
-            self.tables.wheel_lever_at(phase, p)
-        } else {
-            1.0
-        };
-        let t_g = t_g
-            - (kappa - 1.0)
+        let t_g = if self.state.flank == 1 {
+            let kappa = kappa(self);
+            t_g - (kappa - 1.0)
                 * self.state.force
                 * self.geo.wheel.base_radius
-                * self.geo.base_helix_angle.cos();
+                * cos_bb
+        } else {
+            // κ = 1: no lever term
+            t_g
+        };
         let inp = StepInput {
             k_m,
             e_m,
@@ -1218,7 +1234,10 @@ impl Simulation {
             t_g,
         };
         if wear_on && !self.loads_valid {
+            // the first booked step after unbooked ones (wear off, or between sampled mesh
+            // cycles): the loads at the step start, the coast flanks' too
             self.refresh_loads();
+            self.refresh_coast_loads();
         }
         let (coast, mirror, backlash) = (&self.coast, self.coast_mirror, self.backlash);
         self.state
@@ -1229,8 +1248,9 @@ impl Simulation {
 
     /// One internal Newmark step plus the wear of that step.
     #[inline]
-    fn step_once(&mut self) -> Result<(), SimError> {
-        let p_static = self.static_force();
+    /// `p_static`: [`Self::static_force`], `cos_bb`: cos β_b (the caller's, constant over its
+    /// steps).
+    fn step_once(&mut self, p_static: f64, cos_bb: f64) -> Result<(), SimError> {
         if p_static.abs() > self.exact_table_force() {
             // (after a torque change) the static force beyond the tables' exact range
             self.cover_force(p_static.abs())?;
@@ -1243,17 +1263,26 @@ impl Simulation {
         let s_new = if s_old + 1 == spm { 0 } else { s_old + 1 };
         let phase_new = s_new as f64 / spm as f64;
         let p_abs = p_static.abs();
-        let (k_m, e_m) = self.tables.excitation(phase_new, p_abs);
+        let (k_m, e_m) = self
+            .step_excitation
+            .excitation(&self.tables, s_new, spm, p_abs);
         let t_p = self.params.input_torque;
         let t_g = t_p * self.geo.wheel.base_radius / self.geo.pinion.base_radius;
-        let wear_on = self.params.wear.enabled == 1;
-        self.integrate_mesh(k_m, e_m, t_p, t_g, phase_new, p_abs, wear_on);
+        // wear sampling: only every m-th mesh cycle is booked (the rig's steps tile the cycles)
+        let wear_on = self.params.wear.enabled == 1
+            && self.wear_sampled((self.steps / spm as u64) as i64);
+        let kappa = |sim: &mut Self| {
+            sim.step_excitation
+                .wheel_lever(&sim.tables, s_new, spm, p_abs)
+        };
+        self.integrate_mesh(k_m, e_m, t_p, t_g, phase_new, p_abs, kappa, cos_bb, wear_on);
         if self.state.flank == 0 && self.coast.is_none() && self.state.delta < -0.5 * self.backlash
         {
             // approaching the coast flanks: build them (used from the next step on)
             self.ensure_coast()?;
         }
         let accel = self.params.wear.acceleration;
+        let weight = accel * self.params.wear.sample_interval as f64;
         if self.state.force.abs() > self.exact_table_force() {
             // the dynamic force left the tables' exact range: more levels before its look-ups
             self.cover_force(self.state.force.abs())?;
@@ -1276,7 +1305,7 @@ impl Simulation {
                     &self.lengths_next,
                     self.params.input_speed,
                     self.params.wear.boundary_coefficient,
-                    accel,
+                    weight,
                     self.params.wear.update_threshold,
                 )
             } else {
@@ -1292,7 +1321,7 @@ impl Simulation {
                     w,
                     w / self.geo.ratio(),
                     self.params.wear.boundary_coefficient,
-                    accel,
+                    weight,
                     self.params.wear.update_threshold,
                 )
             };
@@ -1305,6 +1334,7 @@ impl Simulation {
                 s_old_phase + 1.0 / spm as f64,
                 w,
                 w / self.geo.ratio(),
+                weight,
             );
             self.step_in_mesh = s_new;
             self.steps += 1;
@@ -1326,12 +1356,20 @@ impl Simulation {
     /// Coast-flank wear of one step (drive phases φ_old → φ_new unwrapped): loads at the coast
     /// phases for the coast force −F, swept in the coast phase (running backwards when φ grows).
     /// Returns true if a coast surface update is due.
-    fn coast_wear(&mut self, ph_old: f64, ph_new: f64, omega_p: f64, omega_g: f64) -> bool {
+    /// `weight`: the wear acceleration times the sampling interval.
+    fn coast_wear(
+        &mut self,
+        ph_old: f64,
+        ph_new: f64,
+        omega_p: f64,
+        omega_g: f64,
+        weight: f64,
+    ) -> bool {
         let force = -self.state.force;
         let mirror = self.coast_mirror;
         let (k0, accel, thr) = (
             self.params.wear.boundary_coefficient,
-            self.params.wear.acceleration,
+            weight,
             self.params.wear.update_threshold,
         );
         let Some(c) = self.coast.as_mut() else {
@@ -1428,8 +1466,11 @@ impl Simulation {
         let w_g = -self.state.v[7];
         let w_eps = 1e-3 * self.params.input_speed / self.geo.ratio();
         let t_g = t_g + t_loss * (w_g / w_eps).clamp(-1.0, 1.0);
-        let wear_on = self.params.wear.enabled == 1;
-        self.integrate_mesh(k_m, e_m, t_p, t_g, phase, p, wear_on);
+        // wear sampling: the steps that start in every m-th mesh cycle are booked
+        let wear_on = self.params.wear.enabled == 1 && self.wear_sampled(ph_old.floor() as i64);
+        let kappa = |sim: &mut Self| sim.tables.wheel_lever_at(phase, p);
+        let cos_bb = self.geo.base_helix_angle.cos();
+        self.integrate_mesh(k_m, e_m, t_p, t_g, phase, p, kappa, cos_bb, wear_on);
         // table load level: |F| averaged over ten nominal mesh periods (first-order filter)
         let tau = 10.0 * self.params.steps_per_mesh as f64 * internal_dt(&self.params, &self.geo);
         self.p_op += (self.state.force.abs() - self.p_op) * (h / tau).min(1.0);
@@ -1450,6 +1491,7 @@ impl Simulation {
             &mut self.lengths_next,
         );
         let ph_old_u = phase_fraction(ph_old);
+        let weight = accel * self.params.wear.sample_interval as f64;
         let reached = self.wear.accumulate_sweep(
             &mut self.surfaces,
             self.tables.pairs,
@@ -1460,12 +1502,13 @@ impl Simulation {
             w_p,
             w_g,
             self.params.wear.boundary_coefficient,
-            accel,
+            weight,
             self.params.wear.update_threshold,
         );
         std::mem::swap(&mut self.loads, &mut self.loads_next);
         std::mem::swap(&mut self.lengths, &mut self.lengths_next);
-        let coast_reached = self.coast_wear(ph_old_u, ph_old_u + (ph_new - ph_old), w_p, w_g);
+        let coast_reached =
+            self.coast_wear(ph_old_u, ph_old_u + (ph_new - ph_old), w_p, w_g, weight);
         self.schedule_surface_update(reached)?;
         if coast_reached {
             self.coast_surface_update()?;
@@ -1622,6 +1665,13 @@ impl Simulation {
     /// True while a lagged surface update is in flight.
     pub fn surface_update_pending(&self) -> bool {
         self.pending_update.is_some()
+    }
+
+    /// Wear sampling (`wear.sample_interval` = m): true if the wear of mesh cycle `cycle` is
+    /// booked (every m-th cycle, with weight m; m = 1: every cycle).
+    fn wear_sampled(&self, cycle: i64) -> bool {
+        let m = self.params.wear.sample_interval.max(1) as i64;
+        m == 1 || cycle.rem_euclid(m) == 0
     }
 
     fn refresh_loads(&mut self) {

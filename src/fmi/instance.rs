@@ -179,6 +179,8 @@ pub struct Instance {
     /// ([`super::guard`] clears it before any other call), so that the reads of one
     /// communication point evaluate them once.
     pub outputs_memo: Option<crate::simulation::Outputs>,
+    /// Reused buffer of the value references a get resolves (no allocation per call).
+    refs_scratch: Vec<ValueRef>,
 }
 
 /// The FMI functions that only read values: the outputs memo outlives them (every other call
@@ -226,6 +228,7 @@ impl Instance {
             stop_time: None,
             warned_array: false,
             outputs_memo: None,
+            refs_scratch: Vec::new(),
         }
     }
 
@@ -472,11 +475,17 @@ impl Instance {
         ty: FmiType,
         n_values: usize,
     ) -> Result<(Vec<f64>, Status), String> {
-        let refs = vrs
+        let mut refs = std::mem::take(&mut self.refs_scratch);
+        refs.clear();
+        let r = vrs
             .iter()
-            .map(|&vr| self.resolve(vr, ty))
-            .collect::<Result<Vec<_>, _>>()?;
-        self.read(&refs, n_values)
+            .try_for_each(|&vr| {
+                refs.push(self.resolve(vr, ty)?);
+                Ok(())
+            })
+            .and_then(|()| self.read(&refs, n_values));
+        self.refs_scratch = refs;
+        r
     }
 
     /// Directional derivative of outputs (unknowns) along inputs (knowns) at the current state:

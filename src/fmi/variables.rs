@@ -602,11 +602,16 @@ fn interface_description(iface: Interface, name: &str, default: &'static str) ->
     }
 }
 
+/// Marks a value reference without a variable in [`VarTable`]'s index.
+const NO_VARIABLE: u32 = u32::MAX;
+
 /// The complete variable table with value-reference lookup.
 pub struct VarTable {
     iface: Interface,
     vars: Vec<Variable>,
-    by_vr: HashMap<u32, usize>,
+    /// Position in `vars` of each value reference (they are dense, below a few thousand);
+    /// `NO_VARIABLE` where none.
+    by_vr: Vec<u32>,
     by_name: HashMap<&'static str, usize>,
 }
 
@@ -681,7 +686,11 @@ impl VarTable {
                     v
                 }),
         );
-        let by_vr = vars.iter().enumerate().map(|(i, v)| (v.vr, i)).collect();
+        let top = vars.iter().map(|v| v.vr as usize + 1).max().unwrap_or(0);
+        let mut by_vr = vec![NO_VARIABLE; top];
+        for (i, v) in vars.iter().enumerate() {
+            by_vr[v.vr as usize] = i as u32;
+        }
         let by_name = vars.iter().enumerate().map(|(i, v)| (v.name, i)).collect();
         VarTable {
             iface,
@@ -715,11 +724,15 @@ impl VarTable {
         &self.vars
     }
     pub fn by_vr(&self, vr: u32) -> Option<&Variable> {
-        self.by_vr.get(&vr).map(|&i| &self.vars[i])
+        self.index_of_vr(vr).map(|i| &self.vars[i])
     }
     /// Position of a value reference in [`VarTable::variables`].
+    #[inline]
     pub fn index_of_vr(&self, vr: u32) -> Option<usize> {
-        self.by_vr.get(&vr).copied()
+        match self.by_vr.get(vr as usize) {
+            Some(&i) if i != NO_VARIABLE => Some(i as usize),
+            _ => None,
+        }
     }
     pub fn by_name(&self, name: &str) -> Option<&Variable> {
         self.by_name.get(name).map(|&i| &self.vars[i])
