@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearWear" guid="{e4b0ab53-c7bc-de1f-e0d0-cc84837a0b5c}" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearWear" guid="{8f425676-2e58-1ddb-fb71-c8a2c466cbba}" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HelicalGearWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -343,6 +343,9 @@
     </ScalarVariable>
     <ScalarVariable name="lubricant.pressure_viscosity_exponent" valueReference="106" description="exponent t of alpha(T) = alpha_ref (eta(T)/eta_ref)^t (Gold et al. 2001, mineral oils: 0.1348)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0.1348"/>
+    </ScalarVariable>
+    <ScalarVariable name="wear.sample_interval" valueReference="107" description="mesh cycles per booked mesh cycle m: the wear of every m-th mesh cycle is booked with weight m (1 = every cycle, the paper&apos;s method; &gt; 1 = faster, a sampling of the mesh cycles whose error docs/surface_updates.md measures)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="mesh_force" valueReference="1001" description="dynamic mesh force along the line of action" causality="output" variability="continuous">
       <Real unit="N"/>
@@ -13625,7 +13628,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
@@ -18051,9 +18053,9 @@
       <Unknown index="4515"/>
       <Unknown index="4516"/>
       <Unknown index="4517"/>
+      <Unknown index="4518"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
@@ -22479,6 +22481,7 @@
       <Unknown index="4515"/>
       <Unknown index="4516"/>
       <Unknown index="4517"/>
+      <Unknown index="4518"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

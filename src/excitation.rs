@@ -265,7 +265,13 @@ pub struct StepExcitation {
 }
 
 impl StepExcitation {
-    fn entry(&mut self, tables: &Arc<MeshTables>, s: usize, spm: usize, force: f64) -> &mut [f64; 3] {
+    fn entry(
+        &mut self,
+        tables: &Arc<MeshTables>,
+        s: usize,
+        spm: usize,
+        force: f64,
+    ) -> &mut [f64; 3] {
         if !std::ptr::eq(self.tables.as_ptr(), Arc::as_ptr(tables))
             || self.force.to_bits() != force.to_bits()
             || self.values.len() != spm
@@ -280,7 +286,13 @@ impl StepExcitation {
 
     /// (k_m, e_m) at φ = s/spm for the static force `force`: `tables.excitation(s/spm, force)`.
     #[inline]
-    pub fn excitation(&mut self, tables: &Arc<MeshTables>, s: usize, spm: usize, force: f64) -> (f64, f64) {
+    pub fn excitation(
+        &mut self,
+        tables: &Arc<MeshTables>,
+        s: usize,
+        spm: usize,
+        force: f64,
+    ) -> (f64, f64) {
         let e = self.entry(tables, s, spm, force);
         if e[0].is_nan() || e[1].is_nan() {
             let (k, m) = tables.excitation(s as f64 / spm as f64, force);
@@ -291,7 +303,13 @@ impl StepExcitation {
 
     /// κ at φ = s/spm for the static force `force`: `tables.wheel_lever_at(s/spm, force)`.
     #[inline]
-    pub fn wheel_lever(&mut self, tables: &Arc<MeshTables>, s: usize, spm: usize, force: f64) -> f64 {
+    pub fn wheel_lever(
+        &mut self,
+        tables: &Arc<MeshTables>,
+        s: usize,
+        spm: usize,
+        force: f64,
+    ) -> f64 {
         let e = self.entry(tables, s, spm, force);
         if e[2].is_nan() {
             e[2] = tables.wheel_lever_at(s as f64 / spm as f64, force);

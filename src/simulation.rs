@@ -1218,10 +1218,7 @@ impl Simulation {
         // mesh projection vector of the Newmark step keeps r_b2).
         let t_g = if self.state.flank == 1 {
             let kappa = kappa(self);
-            t_g - (kappa - 1.0)
-                * self.state.force
-                * self.geo.wheel.base_radius
-                * cos_bb
+            t_g - (kappa - 1.0) * self.state.force * self.geo.wheel.base_radius * cos_bb
         } else {
             // κ = 1: no lever term
             t_g
@@ -1269,8 +1266,8 @@ impl Simulation {
         let t_p = self.params.input_torque;
         let t_g = t_p * self.geo.wheel.base_radius / self.geo.pinion.base_radius;
         // wear sampling: only every m-th mesh cycle is booked (the rig's steps tile the cycles)
-        let wear_on = self.params.wear.enabled == 1
-            && self.wear_sampled((self.steps / spm as u64) as i64);
+        let wear_on =
+            self.params.wear.enabled == 1 && self.wear_sampled((self.steps / spm as u64) as i64);
         let kappa = |sim: &mut Self| {
             sim.step_excitation
                 .wheel_lever(&sim.tables, s_new, spm, p_abs)

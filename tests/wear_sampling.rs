@@ -1,0 +1,157 @@
+//! Wear sampling (`wear.sample_interval` = m): the wear of every m-th mesh cycle is booked with
+//! weight m, the cycles between are not booked. Checked here:
+//! - exactly that, against the same simulation booking every cycle (m = 1): the dynamics do not
+//!   depend on the wear until a surface update, so a booked cycle books m times the increments of
+//!   the full booking's same cycle, bit for bit, and an unbooked one books nothing;
+//! - that sampling converges to the full booking where the paper's method is the reference: the
+//!   wear fields after several surface updates, on the rig and on a coupled interface;
+//! - the parameter's range check.
+use gearwear::drivetrain::Coupling;
+use gearwear::surface::Gear;
+use gearwear::{Params, Simulation};
+
+fn params(sets: &[(&str, f64)]) -> Params {
+    let mut p = Params::preset("yuan2025").unwrap();
+    for (n, v) in [
+        ("mesh_positions", 48.0),
+        ("load_levels", 12.0),
+        ("n_profile", 20.0),
+        ("n_face", 12.0),
+        ("wear.enabled", 1.0),
+    ]
+    .iter()
+    .chain(sets)
+    {
+        p.set(n, *v).unwrap();
+    }
+    p.validate().unwrap();
+    p
+}
+
+fn wear(sim: &Simulation) -> Vec<f64> {
+    let mut w = sim.wear_depth(Gear::Pinion).to_vec();
+    w.extend_from_slice(sim.wear_depth(Gear::Wheel));
+    w
+}
+
+/// One mesh period of the rig (`steps_per_mesh` internal steps).
+fn mesh_period(sim: &Simulation, p: &Params) -> f64 {
+    sim.internal_step() * p.steps_per_mesh as f64
+}
+
+#[test]
+fn booked_cycles_carry_m_times_the_wear_and_the_others_none() {
+    let full_p = params(&[("wear.acceleration", 1.0)]);
+    let samp_p = params(&[("wear.acceleration", 1.0), ("wear.sample_interval", 2.0)]);
+    let mut full = Simulation::new(full_p.clone()).unwrap();
+    let mut samp = Simulation::new(samp_p).unwrap();
+    let t = mesh_period(&full, &full_p);
+    let mut w_full = Vec::new();
+    let mut w_samp = Vec::new();
+    for _ in 0..3 {
+        full.advance(t).unwrap();
+        samp.advance(t).unwrap();
+        w_full.push(wear(&full));
+        w_samp.push(wear(&samp));
+    }
+    assert_eq!(full.surface_updates(), 0);
+    assert!(
+        w_full[0].iter().any(|&x| x > 0.0),
+        "the first cycle books wear"
+    );
+    // cycle 0 booked with weight 2: exactly twice the full booking's (×2 is exact)
+    for (s, f) in w_samp[0].iter().zip(&w_full[0]) {
+        assert_eq!(*s, 2.0 * f);
+    }
+    // cycle 1 not booked
+    assert_eq!(w_samp[1], w_samp[0]);
+    assert!(w_full[1] != w_full[0], "the full booking books cycle 1");
+    // cycle 2 booked: twice the full booking's increments of cycle 2
+    let mut worst: f64 = 0.0;
+    let scale = w_full[2].iter().cloned().fold(0.0, f64::max);
+    for k in 0..w_full[2].len() {
+        let want = 2.0 * w_full[0][k] + 2.0 * (w_full[2][k] - w_full[1][k]);
+        worst = worst.max((w_samp[2][k] - want).abs());
+    }
+    assert!(worst <= 1e-12 * scale, "{worst:e} of {scale:e}");
+}
+
+/// Largest |a − b| over the fields, relative to the largest |a|.
+fn field_error(a: &[f64], b: &[f64]) -> f64 {
+    let scale = a.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let d = a
+        .iter()
+        .zip(b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()));
+    d / scale
+}
+
+#[test]
+fn sampled_wear_follows_the_full_booking_through_surface_updates() {
+    let sets = [("wear.acceleration", 2e5)];
+    let full_p = params(&sets);
+    let mut full = Simulation::new(full_p.clone()).unwrap();
+    let mut samp = Simulation::new(params(&[sets[0], ("wear.sample_interval", 4.0)])).unwrap();
+    for _ in 0..300 {
+        full.advance(1e-3).unwrap();
+        samp.advance(1e-3).unwrap();
+    }
+    let (nf, ns) = (full.surface_updates(), samp.surface_updates());
+    assert!(nf >= 3, "{nf} surface updates");
+    assert!(ns.abs_diff(nf) <= 1, "{ns} against {nf} surface updates");
+    let (a, b) = (wear(&full), wear(&samp));
+    let e = field_error(&a, &b);
+    // docs/surface_updates.md, "Wear sampling": 0.3 % at m = 4 on the full grid
+    assert!(
+        e < 0.02,
+        "wear fields differ by {:.2} % of the largest",
+        100.0 * e
+    );
+    assert!(a != b, "m = 4 books otherwise than m = 1");
+}
+
+#[test]
+fn coupled_interfaces_sample_the_mesh_cycles_too() {
+    // compliant interface driven at constant speed with the input flange leading by the windup
+    // that transmits about the preset torque (as tests/drivetrain_coupling.rs)
+    let run = |m: f64| {
+        let mut p = params(&[("wear.acceleration", 2e5), ("wear.sample_interval", m)]);
+        let probe = Simulation::new(p.clone()).unwrap();
+        let g = probe.geometry();
+        let (i, torque) = (g.ratio(), p.input_torque);
+        let sh = *probe.shafts();
+        let xi = probe.tables().static_te(0.3, probe.static_force());
+        let rb = g.pinion.base_radius * g.base_helix_angle.cos();
+        let w = p.input_speed;
+        p.drive.flange_a_phi = torque / sh.k_in + i * i * torque / sh.k_out + xi / rb;
+        p.drive.flange_a_w = w;
+        p.drive.flange_b_w = w / i;
+        let mut sim = Simulation::with_coupling(p, Coupling::Compliant).unwrap();
+        for _ in 0..200 {
+            sim.advance(1e-3).unwrap();
+        }
+        (wear(&sim), sim.surface_updates())
+    };
+    let (a, na) = run(1.0);
+    let (b, nb) = run(4.0);
+    assert!(na >= 2, "{na} surface updates");
+    assert!(nb.abs_diff(na) <= 1, "{nb} against {na} surface updates");
+    let e = field_error(&a, &b);
+    assert!(
+        e < 0.03,
+        "wear fields differ by {:.2} % of the largest",
+        100.0 * e
+    );
+    assert!(a != b, "m = 4 books otherwise than m = 1");
+}
+
+#[test]
+fn the_sample_interval_is_range_checked() {
+    let mut p = Params::preset("yuan2025").unwrap();
+    for bad in [0.0, 1.5, 1001.0, f64::NAN] {
+        let e = p.set("wear.sample_interval", bad).unwrap_err().to_string();
+        assert!(e.contains("wear.sample_interval"), "{e}");
+    }
+    p.set("wear.sample_interval", 1000.0).unwrap();
+    assert_eq!(p.wear.sample_interval, 1000);
+}
