@@ -6,11 +6,12 @@
 //! (a snapshot) and everything the update applies is prepared from the surfaces with that applied
 //! wear over the lag, in units ([`Build`]): the wear model, the tables' positions, their assembly
 //! and the friction-loss table in chunks. After the k-th of the lag's L·steps_per_mesh internal
-//! steps the step path makes sure that ⌈N_units·k/(L·steps_per_mesh)⌉ units are claimed, doing
-//! those nobody has claimed yet; with `threads` = 1 a worker thread builds the wear model and
-//! claims units ahead of it (one thread, so that the step path keeps a core). A step thus does at
-//! most ⌈N_units/(L·steps_per_mesh)⌉ units, threads or not, and waits at most for the worker's
-//! unit in flight. Steps N+1 … N+L·steps_per_mesh keep the old tables and node constants; after
+//! steps the step path makes sure that the units claimed cover k/(L·steps_per_mesh) of the
+//! build's estimated cost ([`quota`], [`unit_costs`]), doing those nobody has claimed yet; with
+//! `threads` = 1 a worker thread builds the wear model and claims units ahead of it (one thread,
+//! so that the step path keeps a core). A step thus does one unit, or several that cost less
+//! than 1/(L·steps_per_mesh) of the build together, threads or not, and waits at most for the
+//! worker's unit in flight. Steps N+1 … N+L·steps_per_mesh keep the old tables and node constants; after
 //! step N + L·steps_per_mesh the snapshot becomes the applied wear and the prepared tables, node
 //! constants and friction table are swapped in (exactly what an update at that step does, with
 //! the wear of step N: Eq. 16's rebuild from the same inputs). The wear accumulated meanwhile
@@ -98,6 +99,8 @@ struct Build {
     geo: PairGeometry,
     surfaces: Surfaces,
     model: Arc<LtcaModel>,
+    /// Estimated cost of each unit ([`unit_costs`]).
+    costs: Vec<f64>,
     /// Next unit not yet claimed.
     next: AtomicUsize,
     /// Set when the owning update is dropped: the worker claims no further unit.
@@ -326,14 +329,39 @@ fn with_applied(surfaces: &Surfaces, u: &PendingUpdate) -> Surfaces {
     s
 }
 
-/// Positions of an N-position build that must be claimed after `done` of the `lag` steps of the
-/// lag: ⌈N·done/lag⌉ (all at the last step), so the step path solves at most ⌈N/lag⌉ positions
-/// in any one internal step.
-pub fn quota(positions: usize, done: u64, lag: u64) -> usize {
+/// Estimated cost of the units of a build with `positions` positions, in the order they are
+/// claimed (see [`Build`]), in units of one position's LTCA solves. Scheduling estimates, from
+/// callgrind on yuan2025 (one position 1.75 M instructions, the wear model 12.8 M, the assembly
+/// 0.3 M, a friction chunk 1.9 M): a misestimate moves work between the steps of the lag, never
+/// a result.
+pub fn unit_costs(positions: usize) -> Vec<f64> {
+    const WEAR_MODEL: f64 = 7.3;
+    const ASSEMBLY: f64 = 0.2;
+    const FRICTION_CHUNK: f64 = 1.1;
+    let mut c = vec![WEAR_MODEL];
+    c.extend(std::iter::repeat_n(1.0, positions));
+    c.push(ASSEMBLY);
+    c.extend(std::iter::repeat_n(FRICTION_CHUNK, FRICTION_CHUNKS));
+    c
+}
+
+/// Units of a build (estimated costs `costs`, in claim order) that must be claimed after `done`
+/// of the `lag` steps of the lag: the fewest whose summed cost reaches done/lag of the total
+/// (all at the last step). So a step claims more than one unit only where the units are cheaper
+/// than 1/lag of the build, and the step path's work per step follows the cost, not the count.
+pub fn quota(costs: &[f64], done: u64, lag: u64) -> usize {
     if lag == 0 || done >= lag {
-        return positions;
+        return costs.len();
     }
-    ((positions as u128 * done as u128).div_ceil(lag as u128)) as usize
+    let total: f64 = costs.iter().sum();
+    let target = total * done as f64 / lag as f64;
+    let mut sum = 0.0;
+    let mut n = 0;
+    while n < costs.len() && sum < target {
+        sum += costs[n];
+        n += 1;
+    }
+    n
 }
 
 impl PendingUpdate {
@@ -404,6 +432,7 @@ impl PendingUpdate {
             geo: geo.clone(),
             surfaces: with_applied(surfaces, self),
             model,
+            costs: unit_costs(n),
             next: AtomicUsize::new(0),
             stop: AtomicBool::new(false),
             slots: Mutex::new(Slots {
@@ -444,7 +473,7 @@ impl PendingUpdate {
     pub fn progress(&self, steps: u64, lag: u64) {
         if let Some(job) = &self.job {
             let done = lag.saturating_sub(self.apply_at.saturating_sub(steps));
-            job.build.claim_until(quota(job.build.units(), done, lag));
+            job.build.claim_until(quota(&job.build.costs, done, lag));
         }
     }
 

@@ -5,7 +5,7 @@ mod common;
 use common::model::{Model, preset, with};
 use gearwear::excitation::{MeshTables, TablePlan};
 use gearwear::ltca::{Ltca, LtcaModel};
-use gearwear::surface_update::quota;
+use gearwear::surface_update::{quota, unit_costs};
 use std::sync::Arc;
 
 fn small() -> Model {
@@ -100,10 +100,11 @@ fn tables_serialize_in_the_per_level_layout_and_round_trip() {
     assert_eq!(back, t);
 }
 
-/// The quota of a lagged build: non-decreasing, all positions at the last step of the lag, and
-/// no step of the lag adds more than ⌈N/lag⌉ positions.
+/// The quota of a lagged build: non-decreasing, none at the start and all units at the last step
+/// of the lag; after every step the units claimed cover that step's share of the estimated cost,
+/// and the last of them was needed for it (no unit claimed ahead of its cost).
 #[test]
-fn lagged_build_quota_spreads_the_positions_over_the_lag() {
+fn lagged_build_quota_follows_the_units_cost_over_the_lag() {
     for (n, lag) in [
         (96usize, 2048u64),
         (96, 512),
@@ -112,19 +113,33 @@ fn lagged_build_quota_spreads_the_positions_over_the_lag() {
         (5, 1),
         (1, 100),
     ] {
+        let costs = unit_costs(n);
+        assert_eq!(
+            costs.len(),
+            n + 6,
+            "wear model, positions, assembly, 4 friction chunks"
+        );
+        let total: f64 = costs.iter().sum();
         let mut last = 0;
-        let most = n.div_ceil(lag as usize);
         for k in 1..=lag {
-            let q = quota(n, k, lag);
+            let q = quota(&costs, k, lag);
+            let share = total * k as f64 / lag as f64;
+            let claimed: f64 = costs[..q].iter().sum();
+            assert!(q >= last, "n {n} lag {lag} step {k}: {last} -> {q}");
+            assert!(claimed >= share * (1.0 - 1e-12), "n {n} lag {lag} step {k}");
             assert!(
-                q >= last && q - last <= most,
-                "n {n} lag {lag} step {k}: {last} -> {q}"
+                q == 0 || claimed - costs[q - 1] < share,
+                "n {n} lag {lag} step {k}"
             );
             last = q;
         }
-        assert_eq!(last, n);
-        assert_eq!(quota(n, 0, lag), 0);
+        assert_eq!(last, costs.len());
+        assert_eq!(quota(&costs, 0, lag), 0);
     }
+    // the costly wear model (unit 0) takes a step of its own at yuan2025's L = 16, S = 32
+    let costs = unit_costs(96);
+    assert_eq!(quota(&costs, 1, 512), 1);
+    assert_eq!(quota(&costs, 2, 512), 1);
 }
 
 /// Every table entry of the yuan2025 preset (96 × 16), whose load levels after the first two are
