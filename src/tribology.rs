@@ -22,7 +22,13 @@ pub fn dowson_modulus(e: f64, nu: f64) -> f64 {
 /// Line load of a slice: load F on a slice of face width Δb has the contact line length Δb/cos β_b,
 /// so w = F·cos β_b/Δb.
 pub fn line_load(force: f64, slice_width: f64, beta_b: f64) -> f64 {
-    force * beta_b.cos() / slice_width
+    line_load_cos(force, slice_width, beta_b.cos())
+}
+
+/// [`line_load`] with cos β_b given (the same value, for loops over many points).
+#[inline]
+pub fn line_load_cos(force: f64, slice_width: f64, cos_beta_b: f64) -> f64 {
+    force * cos_beta_b / slice_width
 }
 
 /// Sliding coefficients of Eq. (10): λ_p = |1 − v_g/v_p|, λ_g = |1 − v_p/v_g|.

@@ -1260,6 +1260,7 @@ impl WearModel {
         }
         // the same values in the same order as `stress_max_with`, its geometry from the plan
         let e_star = crate::contact::contact_modulus(p.young_modulus, p.poisson_ratio);
+        let cb = geo.base_helix_angle.cos();
         let r = step_in_mesh * m..(step_in_mesh + 1) * m;
         let (kind, value) = (&plan.kind[r.clone()], &plan.value[r]);
         let mut smax: f64 = 0.0;
@@ -1272,7 +1273,7 @@ impl WearModel {
             if !(len > 0.0) {
                 continue;
             }
-            let w = tri::line_load(f, len, geo.base_helix_angle);
+            let w = tri::line_load_cos(f, len, cb);
             smax = smax.max(if kd == StressKind::Edge {
                 v * w.sqrt()
             } else {
@@ -1348,6 +1349,7 @@ impl WearModel {
         let l = geo.line_of_action_length;
         let e_star = crate::contact::contact_modulus(p.young_modulus, p.poisson_ratio);
         let mut smax: f64 = 0.0;
+        let cb = geo.base_helix_angle.cos();
         for pp in 0..pairs {
             for k in 0..nf {
                 let f = loads[pp * nf + k];
@@ -1358,7 +1360,7 @@ impl WearModel {
                 let len = lengths[pp * nf + k];
                 if let Some(sz) = self.edges.iter().find_map(|z| {
                     if len > 0.0 {
-                        z.stress_at(g, k, tri::line_load(f, len, geo.base_helix_angle))
+                        z.stress_at(g, k, tri::line_load_cos(f, len, cb))
                     } else {
                         None
                     }
@@ -1377,7 +1379,7 @@ impl WearModel {
                 if !(len > 0.0) {
                     continue;
                 }
-                let w = tri::line_load(f, len, geo.base_helix_angle);
+                let w = tri::line_load_cos(f, len, cb);
                 smax = smax.max(crate::contact::max_pressure(w, r_n, e_star));
             }
         }
