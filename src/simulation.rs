@@ -1195,10 +1195,9 @@ impl Simulation {
     /// One Newmark step of the two-sided mesh (Eqs. 4–7) with the excitation k_m, e_m and the
     /// shaft torques of either coupling; refreshes the wear's point loads first if they are stale.
     /// The coast mesh term (drive phase `phase`, load level `p`) is looked up only if the drive
-    /// flank leaves contact.
+    /// flank leaves contact. `kappa`: the wheel lever κ at (`phase`, `p`), asked for when
+    /// `state.flank` = 1; `book`: the step's wear is booked (wear on, a sampled mesh cycle).
     #[inline]
-    #[allow(clippy::too_many_arguments)]
-    /// `kappa`: the wheel lever κ at (`phase`, `p`) when `state.flank` = 1 (unused otherwise).
     #[allow(clippy::too_many_arguments)]
     fn integrate_mesh(
         &mut self,
@@ -1210,7 +1209,7 @@ impl Simulation {
         p: f64,
         kappa: impl FnOnce(&mut Self) -> f64,
         cos_bb: f64,
-        wear_on: bool,
+        book: bool,
     ) {
         // wheel tip edge contacts on the pinion flank act on the wheel with the lever h₂ ≠ r_b2:
         // the wheel's mesh torque is r_b2·cos β_b·κ·F (`MeshTables::wheel_lever`). Simplification:
@@ -1230,7 +1229,7 @@ impl Simulation {
             t_p,
             t_g,
         };
-        if wear_on && !self.loads_valid {
+        if book && !self.loads_valid {
             // the first booked step after unbooked ones (wear off, or between sampled mesh
             // cycles): the loads at the step start, the coast flanks' too
             self.refresh_loads();
@@ -1243,10 +1242,9 @@ impl Simulation {
             });
     }
 
-    /// One internal Newmark step plus the wear of that step.
+    /// One internal Newmark step plus the wear of that step. `p_static`: [`Self::static_force`],
+    /// `cos_bb`: cos β_b (the caller's, constant over its steps).
     #[inline]
-    /// `p_static`: [`Self::static_force`], `cos_bb`: cos β_b (the caller's, constant over its
-    /// steps).
     fn step_once(&mut self, p_static: f64, cos_bb: f64) -> Result<(), SimError> {
         if p_static.abs() > self.exact_table_force() {
             // (after a torque change) the static force beyond the tables' exact range
@@ -1266,13 +1264,13 @@ impl Simulation {
         let t_p = self.params.input_torque;
         let t_g = t_p * self.geo.wheel.base_radius / self.geo.pinion.base_radius;
         // wear sampling: only every m-th mesh cycle is booked (the rig's steps tile the cycles)
-        let wear_on =
+        let book =
             self.params.wear.enabled == 1 && self.wear_sampled((self.steps / spm as u64) as i64);
         let kappa = |sim: &mut Self| {
             sim.step_excitation
                 .wheel_lever(&sim.tables, s_new, spm, p_abs)
         };
-        self.integrate_mesh(k_m, e_m, t_p, t_g, phase_new, p_abs, kappa, cos_bb, wear_on);
+        self.integrate_mesh(k_m, e_m, t_p, t_g, phase_new, p_abs, kappa, cos_bb, book);
         if self.state.flank == 0 && self.coast.is_none() && self.state.delta < -0.5 * self.backlash
         {
             // approaching the coast flanks: build them (used from the next step on)
@@ -1284,7 +1282,7 @@ impl Simulation {
             // the dynamic force left the tables' exact range: more levels before its look-ups
             self.cover_force(self.state.force.abs())?;
         }
-        if wear_on {
+        if book {
             self.tables.point_loads_lengths(
                 phase_new,
                 self.state.force,
@@ -1364,9 +1362,8 @@ impl Simulation {
     ) -> bool {
         let force = -self.state.force;
         let mirror = self.coast_mirror;
-        let (k0, accel, thr) = (
+        let (k0, thr) = (
             self.params.wear.boundary_coefficient,
-            weight,
             self.params.wear.update_threshold,
         );
         let Some(c) = self.coast.as_mut() else {
@@ -1396,7 +1393,7 @@ impl Simulation {
                 omega_p,
                 omega_g,
                 k0,
-                accel,
+                weight,
                 thr,
             );
         std::mem::swap(&mut c.loads, &mut c.loads_next);
@@ -1464,10 +1461,10 @@ impl Simulation {
         let w_eps = 1e-3 * self.params.input_speed / self.geo.ratio();
         let t_g = t_g + t_loss * (w_g / w_eps).clamp(-1.0, 1.0);
         // wear sampling: the steps that start in every m-th mesh cycle are booked
-        let wear_on = self.params.wear.enabled == 1 && self.wear_sampled(ph_old.floor() as i64);
+        let book = self.params.wear.enabled == 1 && self.wear_sampled(ph_old.floor() as i64);
         let kappa = |sim: &mut Self| sim.tables.wheel_lever_at(phase, p);
         let cos_bb = self.geo.base_helix_angle.cos();
-        self.integrate_mesh(k_m, e_m, t_p, t_g, phase, p, kappa, cos_bb, wear_on);
+        self.integrate_mesh(k_m, e_m, t_p, t_g, phase, p, kappa, cos_bb, book);
         // table load level: |F| averaged over ten nominal mesh periods (first-order filter)
         let tau = 10.0 * self.params.steps_per_mesh as f64 * internal_dt(&self.params, &self.geo);
         self.p_op += (self.state.force.abs() - self.p_op) * (h / tau).min(1.0);
@@ -1475,7 +1472,7 @@ impl Simulation {
         let accel = self.params.wear.acceleration;
         self.steps += 1;
         self.wear_cycles += accel * (ph_new - ph_old).abs() / z1;
-        if !wear_on {
+        if !book {
             self.loads_valid = false;
             return self.schedule_surface_update(false);
         }
