@@ -14,15 +14,11 @@ use common::fingerprint;
 
 fn params(lag: u32) -> Params {
     let mut p = Params::preset("yuan2025").unwrap();
-    for (n, v) in [
-        ("mesh_positions", 48.0),
-        ("load_levels", 12.0),
-        ("n_profile", 20.0),
-        ("n_face", 12.0),
+    for (n, v) in common::model::SMALL_GRID.into_iter().chain([
         ("wear.enabled", 1.0),
         ("wear.acceleration", 4e5),
         ("wear.update_lag", lag as f64),
-    ] {
+    ]) {
         p.set(n, v).unwrap();
     }
     p

@@ -10,22 +10,14 @@ use gearwear::drivetrain::Coupling;
 use gearwear::surface::Gear;
 use gearwear::{Params, Simulation};
 
+mod common;
+
 fn params(sets: &[(&str, f64)]) -> Params {
-    let mut p = Params::preset("yuan2025").unwrap();
-    for (n, v) in [
-        ("mesh_positions", 48.0),
-        ("load_levels", 12.0),
-        ("n_profile", 20.0),
-        ("n_face", 12.0),
-        ("wear.enabled", 1.0),
-    ]
-    .iter()
-    .chain(sets)
-    {
-        p.set(n, *v).unwrap();
-    }
-    p.validate().unwrap();
-    p
+    let p = Params::preset("yuan2025").unwrap();
+    let grid = common::model::SMALL_GRID
+        .into_iter()
+        .chain([("wear.enabled", 1.0)]);
+    common::model::with(common::model::with(p, &grid.collect::<Vec<_>>()), sets)
 }
 
 fn wear(sim: &Simulation) -> Vec<f64> {
@@ -86,28 +78,37 @@ fn field_error(a: &[f64], b: &[f64]) -> f64 {
     d / scale
 }
 
-#[test]
-fn sampled_wear_follows_the_full_booking_through_surface_updates() {
-    let sets = [("wear.acceleration", 2e5)];
-    let full_p = params(&sets);
-    let mut full = Simulation::new(full_p.clone()).unwrap();
-    let mut samp = Simulation::new(params(&[sets[0], ("wear.sample_interval", 4.0)])).unwrap();
-    for _ in 0..300 {
-        full.advance(1e-3).unwrap();
-        samp.advance(1e-3).unwrap();
-    }
-    let (nf, ns) = (full.surface_updates(), samp.surface_updates());
-    assert!(nf >= 3, "{nf} surface updates");
-    assert!(ns.abs_diff(nf) <= 1, "{ns} against {nf} surface updates");
-    let (a, b) = (wear(&full), wear(&samp));
+/// The sampled run (wear fields `b`, `nb` surface updates) follows the full booking's (`a`, `na`,
+/// at least `min_updates`): about the same updates, fields within `tol` of the largest depth, and
+/// not the same fields (the sampling is on).
+fn assert_follows(full: (Vec<f64>, u64), sampled: (Vec<f64>, u64), min_updates: u64, tol: f64) {
+    let ((a, na), (b, nb)) = (full, sampled);
+    assert!(na >= min_updates, "{na} surface updates");
+    assert!(nb.abs_diff(na) <= 1, "{nb} against {na} surface updates");
     let e = field_error(&a, &b);
-    // docs/surface_updates.md, "Wear sampling": 0.3 % at m = 4 on the full grid
     assert!(
-        e < 0.02,
+        e < tol,
         "wear fields differ by {:.2} % of the largest",
         100.0 * e
     );
-    assert!(a != b, "m = 4 books otherwise than m = 1");
+    assert!(a != b, "m > 1 books otherwise than m = 1");
+}
+
+#[test]
+fn sampled_wear_follows_the_full_booking_through_surface_updates() {
+    let run = |m: f64| {
+        let mut sim = Simulation::new(params(&[
+            ("wear.acceleration", 2e5),
+            ("wear.sample_interval", m),
+        ]))
+        .unwrap();
+        for _ in 0..300 {
+            sim.advance(1e-3).unwrap();
+        }
+        (wear(&sim), sim.surface_updates())
+    };
+    // docs/surface_updates.md, "Wear sampling": 0.3 % at m = 4 on the full grid
+    assert_follows(run(1.0), run(4.0), 3, 0.02);
 }
 
 #[test]
@@ -132,17 +133,7 @@ fn coupled_interfaces_sample_the_mesh_cycles_too() {
         }
         (wear(&sim), sim.surface_updates())
     };
-    let (a, na) = run(1.0);
-    let (b, nb) = run(4.0);
-    assert!(na >= 2, "{na} surface updates");
-    assert!(nb.abs_diff(na) <= 1, "{nb} against {na} surface updates");
-    let e = field_error(&a, &b);
-    assert!(
-        e < 0.03,
-        "wear fields differ by {:.2} % of the largest",
-        100.0 * e
-    );
-    assert!(a != b, "m = 4 books otherwise than m = 1");
+    assert_follows(run(1.0), run(4.0), 2, 0.03);
 }
 
 #[test]

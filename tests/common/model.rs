@@ -5,6 +5,15 @@ use gearwear::geometry::PairGeometry;
 use gearwear::ltca::Ltca;
 use gearwear::surface::Surfaces;
 
+/// A coarse grid of the yuan2025 preset for tests that run many table builds: 48 positions,
+/// 12 load levels, 20 × 12 flank nodes.
+pub const SMALL_GRID: [(&str, f64); 4] = [
+    ("mesh_positions", 48.0),
+    ("load_levels", 12.0),
+    ("n_profile", 20.0),
+    ("n_face", 12.0),
+];
+
 pub fn preset(name: &str) -> Params {
     Params::preset(name).unwrap()
 }
