@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearWear" guid="{8f425676-2e58-1ddb-fb71-c8a2c466cbba}" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="HelicalGearWear" guid="{6bd8c90d-f359-4c8f-fb8a-fe5537ec27b7}" description="Dynamic wear evolution of a helical gear pair (LTCA + 8-DOF dynamics + Archard wear) after Yuan et al. (2025)" generationTool="gearwear 0.1.0" version="0.1.0" license="MIT" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="HelicalGearWear" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1/Pa">
@@ -344,7 +344,7 @@
     <ScalarVariable name="lubricant.pressure_viscosity_exponent" valueReference="106" description="exponent t of alpha(T) = alpha_ref (eta(T)/eta_ref)^t (Gold et al. 2001, mineral oils: 0.1348)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="0.5" start="0.1348"/>
     </ScalarVariable>
-    <ScalarVariable name="wear.sample_interval" valueReference="107" description="mesh cycles per booked mesh cycle m: the wear of every m-th mesh cycle is booked with weight m (1 = every cycle, the paper&apos;s method; &gt; 1 = faster, a sampling of the mesh cycles whose error docs/surface_updates.md measures)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wear.sample_interval" valueReference="107" description="mesh cycles per booked mesh cycle m: the wear of one mesh cycle in each block of m (its place drawn by a fixed hash of the block) is booked with weight m (1 = every cycle, the paper&apos;s method; &gt; 1 = faster, a sampling of the mesh cycles whose error docs/surface_updates.md measures)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="mesh_force" valueReference="1001" description="dynamic mesh force along the line of action" causality="output" variability="continuous">

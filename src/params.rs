@@ -178,9 +178,9 @@ pub struct WearParams {
     /// built on the step path). See docs/surface_updates.md.
     #[serde(default)]
     pub update_lag: u32,
-    /// Mesh cycles per booked mesh cycle m: the wear of every m-th mesh cycle is booked with
-    /// weight m, the cycles between are not booked (1 = every cycle, the paper's method). See
-    /// docs/surface_updates.md, "Wear sampling".
+    /// Mesh cycles per booked mesh cycle m: the wear of one mesh cycle in m is booked with
+    /// weight m ([`crate::wear::sampled_cycle`]), the others are not booked (1 = every cycle,
+    /// the paper's method). See docs/surface_updates.md, "Wear sampling".
     #[serde(default = "default_sample_interval")]
     pub sample_interval: u32,
 }
@@ -1240,7 +1240,7 @@ const SAMPLING_PARAMS: [ParamSpec; 1] = [p!(
     1.0,
     1000.0,
     false,
-    "mesh cycles per booked mesh cycle m: the wear of every m-th mesh cycle is booked with weight m (1 = every cycle, the paper's method; > 1 = faster, a sampling of the mesh cycles whose error docs/surface_updates.md measures)",
+    "mesh cycles per booked mesh cycle m: the wear of one mesh cycle in each block of m (its place drawn by a fixed hash of the block) is booked with weight m (1 = every cycle, the paper's method; > 1 = faster, a sampling of the mesh cycles whose error docs/surface_updates.md measures)",
     |p| p.wear.sample_interval
 )];
 

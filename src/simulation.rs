@@ -28,7 +28,7 @@ use crate::ltca::LtcaModel;
 use crate::params::{ParamError, ParamSpec, Params, Variability};
 use crate::surface::{Gear, Surfaces};
 use crate::surface_update::PendingUpdate;
-use crate::wear::WearModel;
+use crate::wear::{self, WearModel};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::sync::Arc;
@@ -1263,7 +1263,7 @@ impl Simulation {
             .excitation(&self.tables, s_new, spm, p_abs);
         let t_p = self.params.input_torque;
         let t_g = t_p * self.geo.wheel.base_radius / self.geo.pinion.base_radius;
-        // wear sampling: only every m-th mesh cycle is booked (the rig's steps tile the cycles)
+        // wear sampling: one mesh cycle in m is booked (the rig's steps tile the cycles)
         let book =
             self.params.wear.enabled == 1 && self.wear_sampled((self.steps / spm as u64) as i64);
         let kappa = |sim: &mut Self| {
@@ -1460,7 +1460,7 @@ impl Simulation {
         let w_g = -self.state.v[7];
         let w_eps = 1e-3 * self.params.input_speed / self.geo.ratio();
         let t_g = t_g + t_loss * (w_g / w_eps).clamp(-1.0, 1.0);
-        // wear sampling: the steps that start in every m-th mesh cycle are booked
+        // wear sampling: the steps that start in a sampled mesh cycle are booked
         let book = self.params.wear.enabled == 1 && self.wear_sampled(ph_old.floor() as i64);
         let kappa = |sim: &mut Self| sim.tables.wheel_lever_at(phase, p);
         let cos_bb = self.geo.base_helix_angle.cos();
@@ -1661,11 +1661,9 @@ impl Simulation {
         self.pending_update.is_some()
     }
 
-    /// Wear sampling (`wear.sample_interval` = m): true if the wear of mesh cycle `cycle` is
-    /// booked (every m-th cycle, with weight m; m = 1: every cycle).
+    /// Wear sampling: true if the wear of mesh cycle `cycle` is booked ([`wear::sampled_cycle`]).
     fn wear_sampled(&self, cycle: i64) -> bool {
-        let m = self.params.wear.sample_interval.max(1) as i64;
-        m == 1 || cycle.rem_euclid(m) == 0
+        wear::sampled_cycle(cycle, self.params.wear.sample_interval)
     }
 
     fn refresh_loads(&mut self) {

@@ -418,6 +418,29 @@ pub struct NodeConstants {
     pub c_f: f64,
 }
 
+/// Wear sampling (`wear.sample_interval` = m): true if mesh cycle `cycle` is booked. One cycle of
+/// each block of m consecutive cycles (cycles b·m … b·m + m − 1) is booked, with weight m, at a
+/// place in the block drawn from the block index b by a fixed hash (stratified sampling): so the
+/// booked cycles stand for all cycles without bias also when the load repeats every m cycles or
+/// the start of the run differs from the rest, and the result depends on the cycle count only.
+/// m = 1: every cycle.
+pub fn sampled_cycle(cycle: i64, m: u32) -> bool {
+    if m <= 1 {
+        return true;
+    }
+    let m = m as i64;
+    let block = cycle.div_euclid(m);
+    cycle.rem_euclid(m) == (splitmix64(block as u64) % m as u64) as i64
+}
+
+/// SplitMix64 (Steele, Lea & Flood 2014): a fixed, well-mixed hash of `x`.
+fn splitmix64(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
 /// Per-node constants (pure): sliding coefficient (Eqs. 10–12), Hertz factors and film factor
 /// (Eqs. 14–15) for transverse radii R_own, R_other, speeds ω_own = ω_own_rel·ω_p.
 pub fn node_constants(

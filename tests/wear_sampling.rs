@@ -1,13 +1,15 @@
-//! Wear sampling (`wear.sample_interval` = m): the wear of every m-th mesh cycle is booked with
-//! weight m, the cycles between are not booked. Checked here:
+//! Wear sampling (`wear.sample_interval` = m): the wear of one mesh cycle in m is booked with
+//! weight m, the others are not booked. Checked here:
 //! - exactly that, against the same simulation booking every cycle (m = 1): the dynamics do not
 //!   depend on the wear until a surface update, so a booked cycle books m times the increments of
-//!   the full booking's same cycle, bit for bit, and an unbooked one books nothing;
+//!   the full booking's same cycle (to rounding) and an unbooked one books nothing; one cycle of
+//!   each block of m is booked, anywhere in the block;
 //! - that sampling converges to the full booking where the paper's method is the reference: the
 //!   wear fields after several surface updates, on the rig and on a coupled interface;
 //! - the parameter's range check.
 use gearwear::drivetrain::Coupling;
 use gearwear::surface::Gear;
+use gearwear::wear::sampled_cycle;
 use gearwear::{Params, Simulation};
 
 mod common;
@@ -33,39 +35,75 @@ fn mesh_period(sim: &Simulation, p: &Params) -> f64 {
 
 #[test]
 fn booked_cycles_carry_m_times_the_wear_and_the_others_none() {
+    let m = 2;
     let full_p = params(&[("wear.acceleration", 1.0)]);
-    let samp_p = params(&[("wear.acceleration", 1.0), ("wear.sample_interval", 2.0)]);
+    let samp_p = params(&[
+        ("wear.acceleration", 1.0),
+        ("wear.sample_interval", m as f64),
+    ]);
     let mut full = Simulation::new(full_p.clone()).unwrap();
     let mut samp = Simulation::new(samp_p).unwrap();
     let t = mesh_period(&full, &full_p);
-    let mut w_full = Vec::new();
-    let mut w_samp = Vec::new();
-    for _ in 0..3 {
+    let (mut w_full, mut w_samp) = (vec![wear(&full)], vec![wear(&samp)]);
+    let cycles = 6;
+    for _ in 0..cycles {
         full.advance(t).unwrap();
         samp.advance(t).unwrap();
         w_full.push(wear(&full));
         w_samp.push(wear(&samp));
     }
     assert_eq!(full.surface_updates(), 0);
-    assert!(
-        w_full[0].iter().any(|&x| x > 0.0),
-        "the first cycle books wear"
-    );
-    // cycle 0 booked with weight 2: exactly twice the full booking's (×2 is exact)
-    for (s, f) in w_samp[0].iter().zip(&w_full[0]) {
-        assert_eq!(*s, 2.0 * f);
+    let scale = w_full[cycles].iter().cloned().fold(0.0, f64::max);
+    assert!(scale > 0.0);
+    let mut booked = 0;
+    for c in 1..=cycles {
+        let (before, after) = (&w_samp[c - 1], &w_samp[c]);
+        if !sampled_cycle(c as i64 - 1, m) {
+            assert_eq!(after, before, "cycle {} is not booked", c - 1);
+            continue;
+        }
+        booked += 1;
+        // the dynamics do not depend on the wear here: m times the full booking's increments
+        let mut worst: f64 = 0.0;
+        for k in 0..after.len() {
+            let want = before[k] + m as f64 * (w_full[c][k] - w_full[c - 1][k]);
+            worst = worst.max((after[k] - want).abs());
+        }
+        assert!(
+            worst <= 1e-12 * scale,
+            "cycle {}: {worst:e} of {scale:e}",
+            c - 1
+        );
+        assert!(after != before, "cycle {} books wear", c - 1);
     }
-    // cycle 1 not booked
-    assert_eq!(w_samp[1], w_samp[0]);
-    assert!(w_full[1] != w_full[0], "the full booking books cycle 1");
-    // cycle 2 booked: twice the full booking's increments of cycle 2
-    let mut worst: f64 = 0.0;
-    let scale = w_full[2].iter().cloned().fold(0.0, f64::max);
-    for k in 0..w_full[2].len() {
-        let want = 2.0 * w_full[0][k] + 2.0 * (w_full[2][k] - w_full[1][k]);
-        worst = worst.max((w_samp[2][k] - want).abs());
+    assert_eq!(booked, cycles / m as usize, "one cycle in m");
+}
+
+/// One cycle of every block of m is booked, at a place that varies from block to block and is
+/// spread evenly over the block (stratified sampling), also for negative cycle counts.
+#[test]
+fn one_cycle_in_each_block_of_m_is_booked_anywhere_in_the_block() {
+    assert!((-50..50).all(|c| sampled_cycle(c, 1)));
+    for m in [2u32, 3, 8, 16] {
+        let blocks = 4000i64;
+        let mut at = vec![0usize; m as usize];
+        for b in -blocks / 2..blocks / 2 {
+            let hits: Vec<i64> = (0..m as i64)
+                .filter(|&r| sampled_cycle(b * m as i64 + r, m))
+                .collect();
+            assert_eq!(hits.len(), 1, "m {m} block {b}: {hits:?}");
+            at[hits[0] as usize] += 1;
+        }
+        let mean = blocks as f64 / m as f64;
+        for (r, &n) in at.iter().enumerate() {
+            // binomial spread: 5 standard deviations
+            let sd = (blocks as f64 * (1.0 / m as f64) * (1.0 - 1.0 / m as f64)).sqrt();
+            assert!(
+                (n as f64 - mean).abs() < 5.0 * sd,
+                "m {m}: place {r} drawn {n} times of {blocks}"
+            );
+        }
     }
-    assert!(worst <= 1e-12 * scale, "{worst:e} of {scale:e}");
 }
 
 /// Largest |a − b| over the fields, relative to the largest |a|.
