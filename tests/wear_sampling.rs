@@ -6,7 +6,9 @@
 //!   each block of m is booked, anywhere in the block;
 //! - that sampling converges to the full booking where the paper's method is the reference: the
 //!   wear fields after several surface updates, on the rig and on a coupled interface;
-//! - the parameter's range check.
+//! - that it depends on the cycle count only: a threaded and an unthreaded lagged run are the same
+//!   bit for bit, and an FMU state saved mid-cycle restores and continues bit for bit;
+//! - the parameter's range check (and that the FMU refuses it after initialization).
 use gearwear::drivetrain::Coupling;
 use gearwear::surface::Gear;
 use gearwear::wear::sampled_cycle;
@@ -183,4 +185,98 @@ fn the_sample_interval_is_range_checked() {
     }
     p.set("wear.sample_interval", 1000.0).unwrap();
     assert_eq!(p.wear.sample_interval, 1000);
+}
+
+/// Sampling depends on the cycle count only: with a lagged update, a run with the worker thread
+/// and one without give the same results bit for bit.
+#[test]
+fn sampled_runs_do_not_depend_on_the_thread() {
+    let run = |threads: f64| {
+        let mut sim = Simulation::new(params(&[
+            ("wear.acceleration", 2e5),
+            ("wear.sample_interval", 4.0),
+            ("wear.update_lag", 2.0),
+            ("threads", threads),
+        ]))
+        .unwrap();
+        let mut prints = Vec::new();
+        for _ in 0..120 {
+            sim.advance(1e-3).unwrap();
+            prints.push(common::fingerprint(&sim));
+        }
+        assert!(sim.surface_updates() >= 1, "no update in the run");
+        prints
+    };
+    assert!(run(0.0) == run(1.0));
+}
+
+/// An FMU state saved in a sampled run restores and continues bit for bit (the sampling is a
+/// function of the saved step count).
+#[test]
+fn a_sampled_run_restores_bit_for_bit() {
+    use gearwear::fmi::variables::VarTable;
+    use gearwear::fmi::*;
+    let msgs = common::log::Msgs::default();
+    let t = VarTable::new();
+    unsafe {
+        let inst = common::fmi3::instantiate(&msgs);
+        let set_i = |name: &str, x: i32| fmi3SetInt32(inst, &t.vr(name), 1, &x, 1);
+        assert_eq!(set_i("wear.enabled", 1), OK);
+        assert_eq!(set_i("wear.sample_interval", 4), OK);
+        let acc = 1e5;
+        assert_eq!(
+            fmi3SetFloat64(inst, &t.vr("wear.acceleration"), 1, &acc, 1),
+            OK
+        );
+        assert_eq!(
+            fmi3EnterInitializationMode(inst, false, 0.0, 0.0, false, 0.0),
+            OK
+        );
+        assert_eq!(fmi3ExitInitializationMode(inst), OK);
+        // a fixed parameter: refused after initialization, naming it
+        assert_eq!(set_i("wear.sample_interval", 2), ERROR);
+        assert!(common::fmi3::last_error(&msgs).contains("wear.sample_interval"));
+        let step = |k: usize| common::fmi3::do_step(inst, k as f64 * 1e-3, 1e-3);
+        // mid-cycle: 1 ms is about 20 of the 32 steps of a mesh period
+        for k in 0..7 {
+            assert_eq!(step(k), OK);
+        }
+        let buf = common::fmi3::serialize_state(inst);
+        let read = || {
+            [
+                "pinion.wear_depth_max",
+                "wheel.wear_depth_max",
+                "contact_stress_max",
+                "mesh_force",
+            ]
+            .map(|n| {
+                let mut v = 0.0;
+                assert_eq!(fmi3GetFloat64(inst, &t.vr(n), 1, &mut v, 1), OK);
+                v.to_bits()
+            })
+        };
+        let mut after = Vec::new();
+        for k in 7..40 {
+            assert_eq!(step(k), OK);
+            after.push(read());
+        }
+        let mut r: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(inst, buf.as_ptr(), buf.len(), &mut r),
+            OK,
+            "{}",
+            common::fmi3::last_error(&msgs)
+        );
+        assert_eq!(fmi3SetFMUState(inst, r), OK);
+        for (i, k) in (7..40).enumerate() {
+            assert_eq!(step(k), OK);
+            assert_eq!(read(), after[i], "step {k} after the restore");
+        }
+        assert!(
+            after.last().unwrap()[0] != after[0][0],
+            "the run books wear"
+        );
+        assert_eq!(fmi3FreeFMUState(inst, &mut r), OK);
+        fmi3FreeInstance(inst);
+    }
 }
