@@ -11,10 +11,10 @@
 //! `threads` = 1 a worker thread builds the wear model and claims units ahead of it (one thread,
 //! so that the step path keeps a core). A step thus does one unit, or several that cost less
 //! than 1/(L·steps_per_mesh) of the build together, threads or not, and waits at most for the
-//! worker's unit in flight. Steps N+1 … N+L·steps_per_mesh keep the old tables and node constants; after
-//! step N + L·steps_per_mesh the snapshot becomes the applied wear and the prepared tables, node
-//! constants and friction table are swapped in (exactly what an update at that step does, with
-//! the wear of step N: Eq. 16's rebuild from the same inputs). The wear accumulated meanwhile
+//! worker's unit in flight. Steps N+1 … N+L·steps_per_mesh keep the old tables and node
+//! constants; after step N + L·steps_per_mesh the snapshot becomes the applied wear and the
+//! prepared tables, node constants and friction table are swapped in (exactly what an update at
+//! that step does, with the wear of step N: Eq. 16's rebuild from the same inputs). The wear accumulated meanwhile
 //! stays live wear. Threshold crossings during the lag start no second update. The result depends
 //! only on the step count, never on thread timing: the job's input is fixed at step N, the step it
 //! applies at is fixed at step N, every unit is computed independently (the same values whoever
@@ -117,6 +117,7 @@ fn caught<T>(what: &str, f: impl FnOnce() -> Result<T, String>) -> Result<T, Str
 
 impl Build {
     fn units(&self) -> usize {
+        debug_assert_eq!(self.costs.len(), self.plan.positions + 2 + FRICTION_CHUNKS);
         self.plan.positions + 2 + FRICTION_CHUNKS
     }
 
