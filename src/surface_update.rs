@@ -60,8 +60,13 @@ pub struct PendingUpdate {
 /// LTCA solves for yuan2025).
 const FRICTION_CHUNKS: usize = 4;
 
-/// The unit that builds the wear model (first: with a worker thread, the worker's own).
+/// The unit that builds the wear model's node constants and tip edge zones, and the one that
+/// completes the model with its crossing plans (the first two: with a worker thread, the
+/// worker's own).
 const WEAR_UNIT: usize = 0;
+const PLANS_UNIT: usize = 1;
+/// The first position's unit.
+const FIRST_POSITION: usize = 2;
 
 /// What the step that applies an update swaps in, prepared off the step path from the snapshot:
 /// the tables, and — when the parameters and the flank grids at the apply step are those the
@@ -84,10 +89,11 @@ struct Slots {
 }
 
 /// The build of everything an update applies, in units claimed in order from a shared counter:
-/// the wear model of the updated surfaces (unit 0; the worker's own when there is one), the N
-/// positions of the tables (units 1..=N, each solved on its own), the assembly of the tables
-/// (waits for the positions), and the friction-loss table in `FRICTION_CHUNKS` chunks of
-/// positions (each waits for the assembly). Whoever claims a unit
+/// the wear model's node constants and tip edge zones of the updated surfaces (unit 0) and its
+/// crossing schedule and plans (unit 1, waits for unit 0; both the worker's own when there is
+/// one), the N positions of the tables (units 2..=N+1, each solved on its own), the assembly of
+/// the tables (waits for the positions) and the friction-loss table in `FRICTION_CHUNKS` chunks
+/// of positions (each waits for the assembly). Whoever claims a unit
 /// (the step path or the worker thread) does it; the results are the same bit for bit whoever
 /// did which.
 struct Build {
@@ -117,8 +123,8 @@ fn caught<T>(what: &str, f: impl FnOnce() -> Result<T, String>) -> Result<T, Str
 
 impl Build {
     fn units(&self) -> usize {
-        debug_assert_eq!(self.costs.len(), self.plan.positions + 2 + FRICTION_CHUNKS);
-        self.plan.positions + 2 + FRICTION_CHUNKS
+        debug_assert_eq!(self.costs.len(), unit_count(self.plan.positions));
+        unit_count(self.plan.positions)
     }
 
     fn lock(&self) -> std::sync::MutexGuard<'_, Slots> {
@@ -153,15 +159,38 @@ impl Build {
         let n = self.plan.positions;
         if i == WEAR_UNIT {
             let w = caught("wear model", || {
-                Ok(WearModel::new(&self.sim_params, &self.geo, &self.surfaces))
+                Ok(WearModel::new_constants(
+                    &self.sim_params,
+                    &self.geo,
+                    &self.surfaces,
+                ))
             });
             self.lock().wear = Some(w);
-        } else if i <= n {
-            let r = self.solve(i - 1);
-            self.lock().positions[i - 1] = Some(r);
-        } else if i == n + 1 {
+        } else if i == PLANS_UNIT {
+            // the wear model's crossing plans: taken out of its slot while they are built (no
+            // other unit reads it; `prepared` waits for every unit)
+            let taken = self.wait_for(|s| s.done[WEAR_UNIT]).wear.take();
+            let w = taken.map(|w| {
+                w.and_then(|mut w| {
+                    caught("wear plans", || {
+                        w.plan_crossings(&self.surfaces, &self.geo);
+                        Ok(())
+                    })
+                    .map(|()| w)
+                })
+            });
+            self.lock().wear = w;
+        } else if i < FIRST_POSITION + n {
+            let j = i - FIRST_POSITION;
+            let r = self.solve(j);
+            self.lock().positions[j] = Some(r);
+        } else if i == FIRST_POSITION + n {
             let per: Result<Vec<PositionTable>, String> = {
-                let mut g = self.wait_for(|s| s.done[1..=n].iter().all(|&d| d));
+                let mut g = self.wait_for(|s| {
+                    s.done[FIRST_POSITION..FIRST_POSITION + n]
+                        .iter()
+                        .all(|&d| d)
+                });
                 g.positions
                     .iter_mut()
                     .map(|r| r.take().expect("solved"))
@@ -172,9 +201,9 @@ impl Build {
             });
             self.lock().tables = Some(t.map(Arc::new));
         } else {
-            let k = i - n - 2;
+            let k = i - FIRST_POSITION - n - 1;
             let t = self
-                .wait_for(|s| s.done[n + 1])
+                .wait_for(|s| s.done[FIRST_POSITION + n])
                 .tables
                 .as_ref()
                 .and_then(|t| t.as_ref().ok().cloned());
@@ -332,18 +361,26 @@ fn with_applied(surfaces: &Surfaces, u: &PendingUpdate) -> Surfaces {
 
 /// Estimated cost of the units of a build with `positions` positions, in the order they are
 /// claimed (see [`Build`]), in units of one position's LTCA solves. Scheduling estimates, from
-/// callgrind on yuan2025 (one position 1.75 M instructions, the wear model 12.8 M, the assembly
-/// 0.3 M, a friction chunk 1.9 M): a misestimate moves work between the steps of the lag, never
-/// a result.
+/// callgrind on yuan2025 (one position 1.75 M instructions, the wear model's constants and edge
+/// zones 7.5 M, its plans 5.2 M, the assembly 0.3 M, a friction chunk 1.9 M): a misestimate moves
+/// work between the steps of the lag, never a result.
 pub fn unit_costs(positions: usize) -> Vec<f64> {
-    const WEAR_MODEL: f64 = 7.3;
+    const WEAR_CONSTANTS: f64 = 4.3;
     const ASSEMBLY: f64 = 0.2;
     const FRICTION_CHUNK: f64 = 1.1;
-    let mut c = vec![WEAR_MODEL];
+    const WEAR_PLANS: f64 = 3.0;
+    let mut c = vec![WEAR_CONSTANTS, WEAR_PLANS];
     c.extend(std::iter::repeat_n(1.0, positions));
     c.push(ASSEMBLY);
     c.extend(std::iter::repeat_n(FRICTION_CHUNK, FRICTION_CHUNKS));
+    debug_assert_eq!(c.len(), unit_count(positions));
     c
+}
+
+/// Units of a build with `positions` positions: the wear model's constants and plans, the
+/// positions, the assembly and the friction chunks.
+fn unit_count(positions: usize) -> usize {
+    FIRST_POSITION + positions + 1 + FRICTION_CHUNKS
 }
 
 /// Units of a build (estimated costs `costs`, in claim order) that must be claimed after `done`
@@ -437,7 +474,7 @@ impl PendingUpdate {
             next: AtomicUsize::new(0),
             stop: AtomicBool::new(false),
             slots: Mutex::new(Slots {
-                done: vec![false; n + 2 + FRICTION_CHUNKS],
+                done: vec![false; unit_count(n)],
                 positions: (0..n).map(|_| None).collect(),
                 wear: None,
                 tables: None,
@@ -446,14 +483,17 @@ impl PendingUpdate {
             ready: Condvar::new(),
         });
         let handle = if spawn {
-            // the worker does the wear model (the largest unit) before claiming from the
-            // counter, so the step path never has to (it waits for it at most, at the apply step)
-            build.next.store(WEAR_UNIT + 1, Ordering::SeqCst);
+            // the worker does the wear model (its two units, the largest) before claiming from
+            // the counter, so the step path never has to (it waits for it at most, at the apply
+            // step)
+            build.next.store(FIRST_POSITION, Ordering::SeqCst);
             let b = build.clone();
             let h = std::thread::Builder::new()
                 .name("gearwear-surface-update".into())
                 .spawn(move || {
+                    // both always (the step path never claims them, a saved state may need them)
                     b.run_unit(WEAR_UNIT);
+                    b.run_unit(PLANS_UNIT);
                     while !b.stop.load(Ordering::SeqCst) && b.claim_one() {}
                 })
                 .ok();

@@ -636,8 +636,17 @@ impl GearNodes {
 
 impl WearModel {
     /// Build the per-node constants from the current surfaces (applied wear reduces the curvature
-    /// radii, Eq. 16).
+    /// radii, Eq. 16), the crossing schedule and its plans.
     pub fn new(p: &Params, geo: &PairGeometry, s: &Surfaces) -> WearModel {
+        let mut w = WearModel::new_constants(p, geo, s);
+        w.plan_crossings(s, geo);
+        w
+    }
+
+    /// The first part of [`WearModel::new`]: the node constants and the tip edge zones, without
+    /// the crossing schedule and its plans ([`WearModel::plan_crossings`] completes it; a lagged
+    /// update builds the two parts as two units).
+    pub fn new_constants(p: &Params, geo: &PairGeometry, s: &Surfaces) -> WearModel {
         let nf = s.pinion.n_face();
         let np = s.pinion.n_profile();
         let l = geo.line_of_action_length;
@@ -707,7 +716,7 @@ impl WearModel {
             .map(|&z| geo.contact_position(0.0, 0, z))
             .collect();
         let zero_row = vec![0.0; g0.len()];
-        let mut w = WearModel {
+        WearModel {
             pinion: mk(&s.pinion, &s.wheel, true),
             wheel: mk(&s.wheel, &s.pinion, false),
             slice_width: geo.face_width / nf as f64,
@@ -726,15 +735,20 @@ impl WearModel {
                 .into_iter()
                 .filter_map(|g| EdgeZone::new(p, geo, s, g))
                 .collect(),
-        };
-        w.schedule = (0..spm)
-            .map(|s| w.build_schedule(s, geo.pair_slots()))
-            .collect();
-        w.twin_plan = TwinPlanCache(Some(Arc::new(w.new_twin_plan())));
-        if !w.edges.is_empty() {
-            w.edge_plan = EdgePlanCache(Some(Arc::new(w.build_edge_plan(s, geo.pair_slots()))));
         }
-        w
+    }
+
+    /// The second part of [`WearModel::new`]: the crossing schedule of every step index and its
+    /// twin and tip edge plans, from the model's nodes and zones and the surfaces `s`.
+    pub fn plan_crossings(&mut self, s: &Surfaces, geo: &PairGeometry) {
+        self.schedule = (0..self.steps_per_mesh)
+            .map(|k| self.build_schedule(k, geo.pair_slots()))
+            .collect();
+        self.twin_plan = TwinPlanCache(Some(Arc::new(self.new_twin_plan())));
+        if !self.edges.is_empty() {
+            let plan = self.build_edge_plan(s, geo.pair_slots());
+            self.edge_plan = EdgePlanCache(Some(Arc::new(plan)));
+        }
     }
 
     /// The [`EdgePlan`] of every step index for `pairs` slots (pure in the zones, the slot

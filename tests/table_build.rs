@@ -116,8 +116,8 @@ fn lagged_build_quota_follows_the_units_cost_over_the_lag() {
         let costs = unit_costs(n);
         assert_eq!(
             costs.len(),
-            n + 6,
-            "wear model, positions, assembly, 4 friction chunks"
+            n + 7,
+            "wear constants, wear plans, positions, assembly, 4 friction chunks"
         );
         let total: f64 = costs.iter().sum();
         let mut last = 0;
@@ -136,7 +136,7 @@ fn lagged_build_quota_follows_the_units_cost_over_the_lag() {
         assert_eq!(last, costs.len());
         assert_eq!(quota(&costs, 0, lag), 0);
     }
-    // the costly wear model (unit 0) takes a step of its own at yuan2025's L = 16, S = 32
+    // the costly wear constants (unit 0) take a step of their own at yuan2025's L = 16, S = 32
     let costs = unit_costs(96);
     assert_eq!(quota(&costs, 1, 512), 1);
     assert_eq!(quota(&costs, 2, 512), 1);
