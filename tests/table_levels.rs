@@ -107,24 +107,7 @@ fn partial_tables_restore_bit_identically() {
                 })
                 .to_vec()
         };
-        let mut after = Vec::new();
-        for k in 20..60 {
-            assert_eq!(step(k), OK);
-            after.push(read(inst));
-        }
-        let mut r: fmi3FMUState = std::ptr::null_mut();
-        assert_eq!(
-            fmi3DeserializeFMUState(inst, buf.as_ptr(), buf.len(), &mut r),
-            OK,
-            "{}",
-            common::fmi3::last_error(&msgs)
-        );
-        assert_eq!(fmi3SetFMUState(inst, r), OK);
-        for (i, k) in (20..60).enumerate() {
-            assert_eq!(step(k), OK);
-            assert_eq!(read(inst), after[i], "step {k} after the restore");
-        }
-        assert_eq!(fmi3FreeFMUState(inst, &mut r), OK);
+        common::fmi3::replay_after_restore(inst, &msgs, &buf, 20..60, || read(inst));
         fmi3FreeInstance(inst);
     }
 }

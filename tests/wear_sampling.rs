@@ -255,28 +255,11 @@ fn a_sampled_run_restores_bit_for_bit() {
                 v.to_bits()
             })
         };
-        let mut after = Vec::new();
-        for k in 7..40 {
-            assert_eq!(step(k), OK);
-            after.push(read());
-        }
-        let mut r: fmi3FMUState = std::ptr::null_mut();
-        assert_eq!(
-            fmi3DeserializeFMUState(inst, buf.as_ptr(), buf.len(), &mut r),
-            OK,
-            "{}",
-            common::fmi3::last_error(&msgs)
-        );
-        assert_eq!(fmi3SetFMUState(inst, r), OK);
-        for (i, k) in (7..40).enumerate() {
-            assert_eq!(step(k), OK);
-            assert_eq!(read(), after[i], "step {k} after the restore");
-        }
+        let after = common::fmi3::replay_after_restore(inst, &msgs, &buf, 7..40, read);
         assert!(
             after.last().unwrap()[0] != after[0][0],
             "the run books wear"
         );
-        assert_eq!(fmi3FreeFMUState(inst, &mut r), OK);
         fmi3FreeInstance(inst);
     }
 }

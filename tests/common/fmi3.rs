@@ -2,9 +2,9 @@
 use super::log::{Msgs, record};
 use gearwear::Params;
 use gearwear::fmi::{
-    ERROR, OK, fmi3DoStep, fmi3FMUState, fmi3FreeFMUState, fmi3GetFMUState, fmi3Instance,
-    fmi3InstantiateCoSimulation, fmi3SerializeFMUState, fmi3SerializedFMUStateSize,
-    instantiation_token,
+    ERROR, OK, fmi3DeserializeFMUState, fmi3DoStep, fmi3FMUState, fmi3FreeFMUState,
+    fmi3GetFMUState, fmi3Instance, fmi3InstantiateCoSimulation, fmi3SerializeFMUState,
+    fmi3SerializedFMUStateSize, fmi3SetFMUState, instantiation_token,
 };
 use std::ffi::{CString, c_char, c_int, c_void};
 use std::ptr::null;
@@ -75,4 +75,40 @@ pub unsafe fn serialize_state(inst: fmi3Instance) -> Vec<u8> {
 pub unsafe fn do_step(inst: fmi3Instance, t: f64, h: f64) -> c_int {
     let (mut a, mut b, mut c, mut last) = (false, false, false, 0.0);
     unsafe { fmi3DoStep(inst, t, h, true, &mut a, &mut b, &mut c, &mut last) }
+}
+
+/// The 1 ms doSteps `steps` (step k from k ms), `read` after each; then the serialized state
+/// `buf` restored and the same steps again: every read must be the same. Returns the reads.
+///
+/// # Safety
+/// `inst` must be a live instance whose state `buf` was saved at the first of `steps`.
+pub unsafe fn replay_after_restore<R: PartialEq + std::fmt::Debug>(
+    inst: fmi3Instance,
+    msgs: &Msgs,
+    buf: &[u8],
+    steps: std::ops::Range<usize>,
+    read: impl Fn() -> R,
+) -> Vec<R> {
+    unsafe {
+        let step = |k: usize| do_step(inst, k as f64 * 1e-3, 1e-3);
+        let mut before = Vec::new();
+        for k in steps.clone() {
+            assert_eq!(step(k), OK);
+            before.push(read());
+        }
+        let mut r: fmi3FMUState = std::ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(inst, buf.as_ptr(), buf.len(), &mut r),
+            OK,
+            "{}",
+            last_error(msgs)
+        );
+        assert_eq!(fmi3SetFMUState(inst, r), OK);
+        for (i, k) in steps.enumerate() {
+            assert_eq!(step(k), OK);
+            assert_eq!(read(), before[i], "step {k} after the restore");
+        }
+        assert_eq!(fmi3FreeFMUState(inst, &mut r), OK);
+        before
+    }
 }
