@@ -240,11 +240,7 @@ fn main() {
                 table(count);
             }
             "steps" => {
-                let nums: Vec<f64> = args[i + 1..]
-                    .iter()
-                    .map_while(|a| a.parse::<f64>().ok())
-                    .collect();
-                i += 1 + nums.len();
+                let nums = numbers_after(&args, &mut i);
                 let n = nums.first().map_or(2000, |&x| x as usize);
                 let accel = nums.get(1).copied().unwrap_or(1e5);
                 let lags = if nums.len() > 2 {
@@ -259,11 +255,7 @@ fn main() {
                 state(count);
             }
             "fmi" => {
-                let nums: Vec<f64> = args[i + 1..]
-                    .iter()
-                    .map_while(|a| a.parse::<f64>().ok())
-                    .collect();
-                i += 1 + nums.len();
+                let nums = numbers_after(&args, &mut i);
                 fmi(
                     nums.first().map_or(2000, |&x| x as usize),
                     nums.get(1).copied().unwrap_or(1e4),
@@ -271,11 +263,7 @@ fn main() {
                 );
             }
             "forces" => {
-                let rpms: Vec<f64> = args[i + 1..]
-                    .iter()
-                    .map_while(|a| a.parse::<f64>().ok())
-                    .collect();
-                i += 1 + rpms.len();
+                let rpms = numbers_after(&args, &mut i);
                 forces(if rpms.is_empty() {
                     &[500.0, 1000.0, 1837.0, 3000.0, 3674.0, 5000.0]
                 } else {
@@ -287,6 +275,16 @@ fn main() {
             ),
         }
     }
+}
+
+/// The numbers after the word at `args[*i]` (up to the next word); advances `i` past them.
+fn numbers_after(args: &[String], i: &mut usize) -> Vec<f64> {
+    let nums: Vec<f64> = args[*i + 1..]
+        .iter()
+        .map_while(|a| a.parse::<f64>().ok())
+        .collect();
+    *i += 1 + nums.len();
+    nums
 }
 
 /// The optional COUNT after the word at `args[*i]` (default 5); advances `i` past both.

@@ -228,6 +228,7 @@ impl Simulation {
         let tables =
             MeshTables::build_levels(&tp, &geo, &surfaces, model.clone(), parallel, levels)
                 .map_err(|e| SimError(e.to_string()))?;
+        // from_parts sets up the simulation from the tables; then their torque and levels
         let partial = partial_of(&tp, tp.input_torque, &tables);
         let mut sim = Simulation::from_parts(params, geo, surfaces, tables)?;
         sim.ltca_model = Some(model);
@@ -280,10 +281,17 @@ impl Simulation {
         let tables = self
             .drive_tables(torque, want)
             .map_err(|e| SimError(format!("LTCA tables for a mesh force of {force:.1} N: {e}")))?;
-        self.drive_partial = partial_of(&tp, torque, &tables);
-        self.tables = Arc::new(tables);
+        self.set_drive_tables(torque, tables);
         self.friction = FrictionTable::build(&self.params, &self.geo, &self.tables);
         Ok(())
+    }
+
+    /// Make `tables`, built by [`Simulation::drive_tables`] for |torque| `torque`, the drive
+    /// tables: their torque and the load levels they hold (`tables_torque`, `drive_partial`).
+    fn set_drive_tables(&mut self, torque: f64, tables: MeshTables) {
+        self.drive_partial = partial_of(&self.params, torque, &tables);
+        self.tables = Arc::new(tables);
+        self.tables_torque = Some(torque);
     }
 
     /// The drive tables of the current surfaces for |torque| `torque`, the lowest `levels` load
@@ -981,8 +989,7 @@ impl Simulation {
         }
         if self.params.wear.enabled == 1 && !self.loads_valid {
             // the last step was not booked (wear sampling): the loads the outputs read
-            self.refresh_loads();
-            self.refresh_coast_loads();
+            self.refresh_step_loads();
         }
         self.pending = (total - n as f64 * h).max(0.0);
         self.time += dt;
@@ -1195,7 +1202,7 @@ impl Simulation {
     /// One Newmark step of the two-sided mesh (Eqs. 4–7) with the excitation k_m, e_m and the
     /// shaft torques of either coupling; refreshes the wear's point loads first if they are stale.
     /// The coast mesh term (drive phase `phase`, load level `p`) is looked up only if the drive
-    /// flank leaves contact. `kappa`: the wheel lever κ at (`phase`, `p`), asked for when
+    /// flank leaves contact. `kappa`: the wheel lever κ at (`phase`, `p`), read when
     /// `state.flank` = 1; `book`: the step's wear is booked (wear on, a sampled mesh cycle).
     #[inline]
     #[allow(clippy::too_many_arguments)]
@@ -1207,7 +1214,7 @@ impl Simulation {
         t_g: f64,
         phase: f64,
         p: f64,
-        kappa: impl FnOnce(&mut Self) -> f64,
+        kappa: f64,
         cos_bb: f64,
         book: bool,
     ) {
@@ -1216,7 +1223,6 @@ impl Simulation {
         // the part (κ − 1) enters as a wheel torque from the mesh force of the previous step (the
         // mesh projection vector of the Newmark step keeps r_b2).
         let t_g = if self.state.flank == 1 {
-            let kappa = kappa(self);
             t_g - (kappa - 1.0) * self.state.force * self.geo.wheel.base_radius * cos_bb
         } else {
             // κ = 1: no lever term
@@ -1231,9 +1237,8 @@ impl Simulation {
         };
         if book && !self.loads_valid {
             // the first booked step after unbooked ones (wear off, or between sampled mesh
-            // cycles): the loads at the step start, the coast flanks' too
-            self.refresh_loads();
-            self.refresh_coast_loads();
+            // cycles): the loads at the step start
+            self.refresh_step_loads();
         }
         let (coast, mirror, backlash) = (&self.coast, self.coast_mirror, self.backlash);
         self.state
@@ -1266,9 +1271,11 @@ impl Simulation {
         // wear sampling: one mesh cycle in m is booked (the rig's steps tile the cycles)
         let book =
             self.params.wear.enabled == 1 && self.wear_sampled((self.steps / spm as u64) as i64);
-        let kappa = |sim: &mut Self| {
-            sim.step_excitation
-                .wheel_lever(&sim.tables, s_new, spm, p_abs)
+        let kappa = if self.state.flank == 1 {
+            self.step_excitation
+                .wheel_lever(&self.tables, s_new, spm, p_abs)
+        } else {
+            1.0
         };
         self.integrate_mesh(k_m, e_m, t_p, t_g, phase_new, p_abs, kappa, cos_bb, book);
         if self.state.flank == 0 && self.coast.is_none() && self.state.delta < -0.5 * self.backlash
@@ -1462,7 +1469,11 @@ impl Simulation {
         let t_g = t_g + t_loss * (w_g / w_eps).clamp(-1.0, 1.0);
         // wear sampling: the steps that start in a sampled mesh cycle are booked
         let book = self.params.wear.enabled == 1 && self.wear_sampled(ph_old.floor() as i64);
-        let kappa = |sim: &mut Self| sim.tables.wheel_lever_at(phase, p);
+        let kappa = if self.state.flank == 1 {
+            self.tables.wheel_lever_at(phase, p)
+        } else {
+            1.0
+        };
         let cos_bb = self.geo.base_helix_angle.cos();
         self.integrate_mesh(k_m, e_m, t_p, t_g, phase, p, kappa, cos_bb, book);
         // table load level: |F| averaged over ten nominal mesh periods (first-order filter)
@@ -1520,9 +1531,7 @@ impl Simulation {
         let tables = self
             .drive_tables(tp, levels)
             .map_err(|e| SimError(format!("surface update: {e}")))?;
-        self.drive_partial = partial_of(&self.params, tp, &tables);
-        self.tables = tables.into();
-        self.tables_torque = Some(tp);
+        self.set_drive_tables(tp, tables);
         self.finish_surface_update();
         Ok(())
     }
@@ -1622,9 +1631,7 @@ impl Simulation {
                 self.params.threads == 1,
             )
             .map_err(SimError)?;
-        self.drive_partial = partial_of(&self.params, torque, &prepared.tables);
-        self.tables = Arc::new(prepared.tables);
-        self.tables_torque = Some(torque);
+        self.set_drive_tables(torque, prepared.tables);
         // the levels were chosen at the step that started the build: the forces of this step
         // may need more (read below by the mesh damping and the point loads)
         let f = self.static_force().abs().max(self.state.force.abs());
@@ -1664,6 +1671,13 @@ impl Simulation {
     /// Wear sampling: true if the wear of mesh cycle `cycle` is booked ([`wear::sampled_cycle`]).
     fn wear_sampled(&self, cycle: i64) -> bool {
         wear::sampled_cycle(cycle, self.params.wear.sample_interval)
+    }
+
+    /// The drive and coast flanks' point loads at the current state ([`Self::refresh_loads`],
+    /// [`Self::refresh_coast_loads`]).
+    fn refresh_step_loads(&mut self) {
+        self.refresh_loads();
+        self.refresh_coast_loads();
     }
 
     fn refresh_loads(&mut self) {
